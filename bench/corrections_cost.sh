@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost of the kernel gradient and hydrostatic corrections, side by side in one run (docs/performance_sph.md):
+# Cost of the kernel gradient and hydrostatic corrections and of the walls' pressure term, side by side in one run (docs/performance_sph.md):
 # the seed-resolution tank of sph_step_bench, one thread, STEPS steps (default 20), each configuration
 # ROUNDS times in turn (default 2), so that machine noise hits them alike.
 #   bash bench/corrections_cost.sh [STEPS] [ROUNDS]
@@ -12,6 +12,8 @@ configs=(
   "+ kernel gradient correction|--gradient-correction"
   "dynamic boundary, delta-SPH|--walls dynamic_boundary --density delta_sph"
   "dynamic boundary, delta-SPH, both corrections|--walls dynamic_boundary --density delta_sph --gradient-correction --hydrostatic-correction"
+  "repulsive walls, delta-SPH, both corrections|--density delta_sph --gradient-correction --hydrostatic-correction"
+  "repulsive walls with the pressure term, delta-SPH, both corrections|--density delta_sph --gradient-correction --hydrostatic-correction --wall-pressure-term"
 )
 for round in $(seq 1 "$rounds"); do
   echo "== round $round"

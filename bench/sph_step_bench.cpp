@@ -5,7 +5,7 @@
 //
 //   sph_step_bench [--steps N] [--rounds R] [--length-m L] [--threads-list 1,2] [--walls NAME] [--time NAME]
 //                  [--viscosity NAME] [--kernel NAME] [--density NAME] [--monitors on|off] [--full-check-every N]
-//                  [--gradient-correction] [--hydrostatic-correction]
+//                  [--gradient-correction] [--hydrostatic-correction] [--wall-pressure-term]
 //   default: 40 steps, L = 4.0 m (about 247k particles); --small: L = 0.5 m (about 31k).
 //   --rounds R: R rounds of N steps, each round running every thread count in turn on its own fluid;
 //   prints the median rate per thread count and the median of the per-round speed-ups.
@@ -144,10 +144,12 @@ int main(int argc, char** argv) {
     else if (arg == "--full-check-every") physics.monitors.full_check_every_n_steps = std::stoi(next());
     else if (arg == "--gradient-correction") physics.kernel.gradient_correction = true;
     else if (arg == "--hydrostatic-correction") physics.density.hydrostatic_correction = true;
+    else if (arg == "--wall-pressure-term") physics.walls.pressure_term = true;
     else if (arg == "--help" || arg == "-h") {
       std::printf("sph_step_bench [--steps N] [--rounds R] [--length-m L | --small] [--threads-list 1,2] [--walls NAME]\n"
                   "  [--time NAME] [--viscosity NAME] [--kernel NAME] [--density NAME] [--monitors on|off]\n"
-                  "  [--full-check-every N] [--gradient-correction] [--hydrostatic-correction]\n");
+                  "  [--full-check-every N] [--gradient-correction] [--hydrostatic-correction]\n"
+                  "  [--wall-pressure-term]\n");
       return 0;
     }
     else { std::fprintf(stderr, "unknown argument %s (--help lists them)\n", arg.c_str()); return 2; }

@@ -25,6 +25,9 @@ struct SeedParticle {
   Vec2 normal = Vec2::Zero();            // unit normal into the fluid, wall and paddle particles only
   double density_kg_m3 = 1000.0;         // hydrostatic for fluid, rho0 for boundaries
   std::uint16_t structure = 0;           // index into FluidSetup::structure_names (boundaries only)
+  // Boundaries only: the length of wall line this particle stands for, half of each segment it
+  // joins (the repulsive walls' pressure term integrates along the wall with it); 0 = the spacing.
+  double wall_length_m = 0.0;
 };
 
 // Axis-aligned computational domain; a particle leaving it is lost (counted by the diagnostics).
@@ -85,6 +88,11 @@ struct WallModel {
   // amplitude 0.01 c_ref^2 / h_w); 0 (default) = the kernel's h, as Monaghan & Kos and the seed.
   // A wide kernel otherwise holds the fluid 2h off every wall (docs/physics.md).
   double range_h_coef = 0.0;
+  // repulsive_walls only: add the pressure force, hydrostatic gradient and continuity of the fluid
+  // that the kernel misses behind the wall line, boundary integrals along the wall
+  // (sph/physics/repulsive_walls.hpp); the repulsion then only guards (no eps(z) depth term, the
+  // seed's floor e_s). Off in the seed.
+  bool pressure_term = false;
 };
 
 struct XsphChoice {

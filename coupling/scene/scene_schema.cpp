@@ -166,6 +166,12 @@ Section<sph::PhysicsConfig> physics_section() {
                 "the wall force's own length h_w = range_h_coef sqrt(2) d0 (range 2 h_w); 0 = the kernel's h "
                 "(the seed): a wide kernel would hold the fluid 2h off every wall",
                 {"repulsive_walls"})
+          .flag("pressure_term", &sph::WallModel::pressure_term, false,
+                "add the pressure force of the fluid the kernel misses behind the wall line, "
+                "(P_a + P_w)/rho_a sum_w W_aw l_w n_w (a boundary integral along the wall), its hydrostatic "
+                "gradient and its continuity; the repulsion then only guards (no eps(z) depth term, the seed's "
+                "floor e_s): with the gradient and hydrostatic corrections still water meets 2 % (docs/physics.md)",
+                {"repulsive_walls"})
           .check([](const sph::WallModel& w, const YAML::Node& n, const LoadContext& ctx,
                     const std::string& path) {
             if (w.strength != "seed" && w.strength != "hardened")

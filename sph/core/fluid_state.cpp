@@ -94,6 +94,18 @@ FluidState::FluidState(FluidSetup s)
                                            depth > 0.0 ? depth : phys.eos.depth_ref_m, c0, c_ref};
     // The builder leaves the first fluid row d0/2 from the wall line (sph/setup).
     model.repulsive_walls->choose_strength(phys.walls.strength, 0.5 * d0_m, phys.gravity_m_s2);
+    if (phys.walls.pressure_term) {
+      RepulsiveWalls& w = *model.repulsive_walls;
+      w.use_pressure_term();
+      w.wall_length_by_id.assign(setup.particles.size(), 0.0);
+      for (std::size_t k = 0; k < setup.particles.size(); ++k) {
+        const SeedParticle& sp = setup.particles[k];
+        if (sp.role == ParticleRole::fluid) continue;
+        require(sp.wall_length_m >= 0.0, "particles[" + std::to_string(k) +
+                                             "].wall_length_m: expected >= 0 (0: the spacing)");
+        w.wall_length_by_id[k] = sp.wall_length_m > 0.0 ? sp.wall_length_m : w.spacing_m;
+      }
+    }
   }
   if (phys.density.name == "delta_sph") {
     require(phys.density.delta >= 0.0, "density.delta: expected >= 0");

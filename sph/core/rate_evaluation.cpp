@@ -101,6 +101,8 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
   const SpsViscosity* sps = std::get_if<SpsViscosity>(&c.m.viscosity);
   ColumnCursors fluid(grid, c.fs, col), boundary(grid, c.bs, col);
   const std::uint32_t begin = c.fs[col * grid.rows], end = c.fs[(col + 1) * grid.rows];
+  const bool walls_pressure = c.m.repulsive_walls && c.m.repulsive_walls->pressure_term;
+  int cell = col * grid.rows;   // the cell of gatherer i (walked along with i)
   for (std::uint32_t i0 = begin; i0 < end; i0 += kBlock) {
     const std::uint32_t n = std::min(kBlock, end - i0);
     const GathererBlock<V> a = gatherer_block<V>(f, i0, false);
@@ -119,7 +121,26 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
     }
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t i = i0 + k;
-      ps.drho[i] = static_cast<float>(sum.drho[k]);
+      double drho = sum.drho[k];
+      if (walls_pressure) {
+        // Repulsive walls with the pressure term: the continuity sum over the fluid the kernel
+        // misses behind the wall line, rho_a sum_w (u_w - u_a) . n_w W_aw l_w (repulsive_walls.hpp).
+        while (c.fs[cell + 1] <= i) ++cell;
+        const RepulsiveWalls& walls = *c.m.repulsive_walls;
+        const std::size_t nf = ps.fluid_count;
+        for_each_neighbour_range(grid, c.bs, col, cell - col * grid.rows,
+                                 [&](std::uint32_t b, std::uint32_t e, int) {
+          for (std::uint32_t j = b; j < e; ++j) {
+            const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
+            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+            const double r2 = dx * dx + dz * dz;
+            if (dx * nx + dz * nz <= 0.0 || r2 >= support2) continue;
+            drho += ps.rho[i] * ((ps.u[j] - ps.u[i]) * nx + (ps.w[j] - ps.w[i]) * nz) *
+                    c.kernel.w(r2) * walls.wall_length_by_id[ps.id[j]];
+          }
+        });
+      }
+      ps.drho[i] = static_cast<float>(drho);
       if constexpr (kSps) {
         const SpsStress st =
             sps->stress(sum.dudx[k], sum.dudz[k], sum.dwdx[k], sum.dwdz[k], ps.rho[i]);
@@ -205,9 +226,11 @@ template <class V, class K, class Visc>
         ax = cx;
       }
       const double c_a = eos.sound_speed_m_s(ps.rho[i]);
+      double missing_volume = 0.0;   // the kernel's volume behind the wall lines (pressure term)
       if (!c.dynamic) {
         // Repulsive walls (Monaghan & Kos 1999): few pairs, scalar loop.
         const double xa = ps.x[i], za = ps.z[i], ua = ps.u[i], wa = ps.w[i];
+        const double p_a = ps.p[i];
         for_each_neighbour_range(grid, c.bs, col, cell - col * grid.rows,
                                  [&](std::uint32_t b, std::uint32_t e, int) {
           for (std::uint32_t j = b; j < e; ++j) {
@@ -216,6 +239,17 @@ template <class V, class K, class Visc>
             const double dx = xa - ps.x[j], dz = za - ps.z[j];
             const double psi = dx * nx + dz * nz;
             const double xi = dz * nx - dx * nz;
+            if (walls->pressure_term && psi > 0.0 && dx * dx + dz * dz < support2) {
+              // The fluid the kernel misses behind the wall line (repulsive_walls.hpp); ps.p of a
+              // wall particle is its wall pressure (wall_pressure_pass).
+              const double acc = RepulsiveWalls::pressure_acceleration(
+                  p_a, ps.p[j], ps.rho[i], c.kernel.w(dx * dx + dz * dz),
+                  walls->wall_length_by_id[ps.id[j]]);
+              ax += acc * nx;
+              az += acc * nz;
+              missing_volume += RepulsiveWalls::missing_volume(c.kernel, dx, dz, nx, nz, support2,
+                                                               walls->wall_length_by_id[ps.id[j]]);
+            }
             if (!walls->acts(psi, xi)) continue;
             const double u_perp = (ua - ps.u[j]) * nx + (wa - ps.w[j]) * nz;
             const double ratio = ps.mass[j] / (ps.mass[i] + ps.mass[j]);
@@ -225,6 +259,8 @@ template <class V, class K, class Visc>
           }
         });
       }
+      // The hydrostatic pressure gradient of the fluid behind the wall (repulsive_walls.hpp).
+      if (walls != nullptr && walls->pressure_term) az += g * missing_volume;
       az -= g;
       ps.ax[i] = static_cast<float>(ax);
       ps.az[i] = static_cast<float>(az);
@@ -288,6 +324,42 @@ TimeStepLimits momentum_pass(const RateModel& m, const K& kernel, const Visc& vi
   return {dt_force, dt_sound};
 }
 
+// Repulsive walls with the pressure term: the pressure at every wall particle w, the Shepard average
+// of the fluid pressures in front of it, each extrapolated hydrostatically to the wall point,
+//   P_w = max(sum_b (P_b + rho_b g (z_b - z_w)) W_bw V_b / sum_b W_bw V_b, 0),  (r_b - r_w) . n_w > 0,
+// stored in ps.p of the wall particle (0 where no fluid is near). repulsive_walls.hpp.
+template <class K>
+void wall_pressure_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists,
+                        ParticleStore& ps) {
+  const CellGrid& grid = m.grid;
+  const std::uint32_t* fs = lists.fluid->start.data();
+  const std::uint32_t* bs = lists.boundary->start.data();
+  const double support2 = kernel.support_m() * kernel.support_m(), g = m.gravity_m_s2;
+  const std::size_t nf = ps.fluid_count;
+#pragma omp parallel for schedule(dynamic, 8) num_threads(m.threads)
+  for (int col = 0; col < grid.columns; ++col) {
+    for (int row = 0; row < grid.rows; ++row) {
+      const int cell = col * grid.rows + row;
+      for (std::uint32_t j = bs[cell]; j < bs[cell + 1]; ++j) {
+        const double xw = ps.x[j], zw = ps.z[j];
+        const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
+        double sum_pw = 0.0, sum_w = 0.0;
+        for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
+          for (std::uint32_t k = b; k < e; ++k) {
+            const double dx = ps.x[k] - xw, dz = ps.z[k] - zw;
+            const double r2 = dx * dx + dz * dz;
+            if (r2 >= support2 || dx * nx + dz * nz <= 0.0) continue;
+            const double wv = kernel.w(r2) * ps.mass[k] / ps.rho[k];
+            sum_pw += (ps.p[k] + ps.rho[k] * g * dz) * wv;
+            sum_w += wv;
+          }
+        });
+        ps.p[j] = sum_w > 0.0 ? std::max(sum_pw / sum_w, 0.0) : 0.0;
+      }
+    }
+  }
+}
+
 template <class K>
 void xsph_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists,
                ParticleStore& ps) {
@@ -331,6 +403,9 @@ TimeStepLimits evaluate_rates(const RateModel& model, const NeighbourLists& list
         else density_pass_for<K, false, false>(model, kernel, lists, ps);
       },
       model.kernel);
+  if (model.repulsive_walls && model.repulsive_walls->pressure_term) {
+    std::visit([&](const auto& kernel) { wall_pressure_pass(model, kernel, lists, ps); }, model.kernel);
+  }
   const TimeStepLimits limits = std::visit(
       [&](const auto& kernel, const auto& visc) {
         using K = std::decay_t<decltype(kernel)>;

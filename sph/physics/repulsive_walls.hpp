@@ -30,12 +30,29 @@
 //              hydrostatic pressure that eps(z) is scaled for (a dam-break corner: 5 rho0 g h0 at
 //              2.3 m/s), and the seed term, capped at 1 and scaled by the chosen c0, cannot hold it.
 // Boundary particles take no part in the SPH sums of the fluid in this model.
+//
+// Pressure term (walls.pressure_term, off in the seed; docs/physics.md "Repulsive walls with a
+// pressure term"): the fluid's own pressure sum -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) grad_a W_ab
+// misses the neighbours a full kernel would have behind the wall line, and so pushes particle a
+// towards the wall with about 2 P_a / (rho_a d0): the force the repulsion had to hold, which eps(z)
+// approximates by the depth. With the missing region's pressure P ~ P_w, the divergence theorem turns
+// the missing part of the sum into a line integral along the wall (the boundary integral of
+// Kulasegaram et al. 2004, Ferrand et al. 2013, here without their renormalisation):
+//   a_wall = (P_a + P_w)/rho_a  sum_w W(|r_a - r_w|) l_w n_w,   over boundary particles w with
+//            (r_a - r_w) . n_w > 0 and |r_a - r_w| < 2h,
+// l_w the length of wall line w stands for (half of each interval it joins, sph/setup), P_w the
+// pressure extrapolated hydrostatically from a to the wall point, max(P_a + rho_a g (z_a - z_w), 0);
+// P_a + P_w is taken >= 0 (the wall pushes, never pulls). On the seed's lattice 0.5 d0 from a floor
+// this and the volume term below cancel the one-sided pull to within 6 m/s^2 (157 m/s^2 at 0.2 m
+// depth), so the repulsion is only a guard: eps(z) loses its depth term (eps_z = e_s) and e_s is
+// the seed's 0.02 (use_pressure_term).
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace coflume::sph {
 
@@ -50,6 +67,9 @@ struct RepulsiveWalls {
   double surface_eps = 0.02;          // e_s
   double approach_speed_m_s = 1.0;    // c_u
   double max_approach_eps = 1.0;      // e_u
+  bool pressure_term = false;         // walls.pressure_term: add pressure_acceleration, eps_z = e_s
+  // walls.pressure_term: l_w by particle id (sph/setup's wall_length_m, the spacing where 0).
+  std::vector<double> wall_length_by_id{};
 
   static constexpr double kSeedSurfaceEps = 0.02;
   static constexpr double kSeedMaxApproachEps = 1.0;
@@ -79,6 +99,16 @@ struct RepulsiveWalls {
     }
   }
 
+  // walls.pressure_term: the term carries the pressure load, so the repulsion is only a guard and
+  // keeps the seed's floor e_s = 0.02 whatever the strength (the approach term stays the strength's).
+  // With the hardened floor, which holds g at the builder's gap on top of the balanced pressure
+  // term, the column lifted: +0.10 d0 at the surface in 0.5 s of still water and 5.3 J/m of energy
+  // made in the steep-wave CI case against 0.96 J/m with the seed floor (docs/physics.md).
+  void use_pressure_term() {
+    pressure_term = true;
+    surface_eps = kSeedSurfaceEps;
+  }
+
   // psi > -spacing is admitted (a particle just behind the wall is pushed back); q is clamped.
   bool acts(double psi, double xi) const {
     return psi < 2.0 * h_m && psi > -spacing_m && std::abs(xi) < spacing_m;
@@ -90,10 +120,32 @@ struct RepulsiveWalls {
     const double r = range_factor(psi) * c_ratio * c_ratio;
     const double p = 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing_m));
     const double zrel = z_m - still_level_m;
-    const double eps_z = zrel >= 0.0 ? surface_eps : std::min(std::abs(zrel / depth_m) + surface_eps, 1.0);
+    const double eps_z = (zrel >= 0.0 || pressure_term) ? surface_eps : std::min(std::abs(zrel / depth_m) + surface_eps, 1.0);
     const double eps_u =
         u_perp > 0.0 ? 0.0 : std::min(std::abs(20.0 * u_perp) / approach_speed_m_s, max_approach_eps);
     return r * p * (eps_z + eps_u) * mass_ratio;
+  }
+  // The pressure term's acceleration along n_w [m/s^2] of fluid particle a (pressure p_a, density
+  // rho_a) from boundary particle w (wall pressure p_w): w_aw = W(|r_a - r_w|), length = l_w.
+  // The kernel's volume behind wall particle w, int_0^2h W(|r_aw + s n_w|) ds l_w, by the midpoint
+  // rule in kMissingVolumeSamples steps (dx, dz: r_a - r_w; W is 0 past the support).
+  static constexpr int kMissingVolumeSamples = 8;
+  template <class K>
+  static double missing_volume(const K& kernel, double dx, double dz, double nx, double nz,
+                               double support2, double length_m) {
+    const double ds = std::sqrt(support2) / kMissingVolumeSamples;
+    double sum = 0.0;
+    for (int k = 0; k < kMissingVolumeSamples; ++k) {
+      const double s = (k + 0.5) * ds;
+      const double ex = dx + s * nx, ez = dz + s * nz;
+      const double r2 = ex * ex + ez * ez;
+      if (r2 < support2) sum += kernel.w(r2);
+    }
+    return sum * ds * length_m;
+  }
+  static double pressure_acceleration(double p_a, double p_w, double rho_a, double w_aw,
+                                      double length_m) {
+    return std::max(p_a + p_w, 0.0) / rho_a * w_aw * length_m;
   }
 };
 

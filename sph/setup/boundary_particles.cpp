@@ -80,6 +80,14 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
     const double offset_m = layer * d0_m;
     std::vector<Vec2> q(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) q[k] = p[k] - offset_m * vn.mitre[k] * vn.normal[k];
+    // The interval between particles on each segment and the wall-line vector (length along the
+    // unit normal) of half an interval: a particle stands for half of each interval it joins.
+    std::vector<double> interval(segments);
+    std::vector<Vec2> half_interval(segments);
+    for (std::size_t s = 0; s < segments; ++s) {
+      interval[s] = (q[s + 1] - q[s]).norm() / intervals_for((q[s + 1] - q[s]).norm(), spacing_m);
+      half_interval[s] = 0.5 * interval[s] * left_unit_normal(p[s], p[s + 1]);
+    }
     for (std::size_t s = 0; s < segments; ++s) {
       const Vec2 a = q[s];
       const Vec2 b = q[s + 1];
@@ -94,6 +102,13 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
         particle.normal = j == 0 ? vn.normal[s] : segment_normal;
         particle.density_kg_m3 = rho0_kg_m3;
         particle.structure = structure;
+        if (j == 0) {
+          const bool has_before = s > 0 || closed;
+          const Vec2 before = has_before ? half_interval[s > 0 ? s - 1 : segments - 1] : Vec2::Zero();
+          particle.wall_length_m = (before + half_interval[s]).norm();
+        } else {
+          particle.wall_length_m = interval[s];
+        }
         out.push_back(particle);
       }
     }
@@ -104,6 +119,7 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
       last.normal = vn.normal.back();
       last.density_kg_m3 = rho0_kg_m3;
       last.structure = structure;
+      last.wall_length_m = 0.5 * interval.back();
       out.push_back(last);
     }
   }
@@ -126,6 +142,7 @@ void append_paddle_particles(const PaddleSpec& paddle, double spacing_m, int lay
       particle.normal = Vec2(1.0, 0.0);
       particle.density_kg_m3 = rho0_kg_m3;
       particle.structure = structure;
+      particle.wall_length_m = (j == 0 || j == n ? 0.5 : 1.0) * height_m / n;
       out.push_back(particle);
     }
   }

@@ -4,6 +4,7 @@
 
 #include "sph/fluid.hpp"
 #include "sph/setup/geometry.hpp"
+#include "setup_test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,12 +25,7 @@ FluidSetup tank_from_geometry(const std::string& walls) {
   setup.physics.viscosity.alpha = 0.1;
   setup.physics.density.name = "delta_sph";
   setup.physics.threads = 1;
-  Geometry g;
-  g.domain = {-0.1, length + 0.1, -0.1, height + 0.2};
-  g.walls.push_back({"floor", {Vec2(0.0, 0.0), Vec2(length, 0.0)}});
-  g.walls.push_back({"end_wall", {Vec2(length, 0.0), Vec2(length, height)}});
-  g.paddle = {true, 0.0, 0.0, height};
-  g.fills.push_back({"water", {Vec2(0, 0), Vec2(length, 0), Vec2(length, height), Vec2(0, height)}, level});
+  Geometry g = test::paddle_tank(length, height, level);
   // Fluid on x, z = i d0 (i >= 1): the first row and column d0 from the wall lines.
   g.lattice_origin_m = Vec2(-0.5 * d0, -0.5 * d0);
   g.wall_clearance_coef = 1.0;

@@ -112,6 +112,37 @@ TEST(SetupBoundary, RampNormalsAndVertexAverage) {
   expect_normals_unit_and_into_fluid(s, ParticleRole::wall);
 }
 
+// The wall line each boundary particle stands for (the repulsive walls' pressure term integrates
+// along the wall with it): an interval inside a segment, half of one at an open end, and at a vertex
+// the length of the sum of the two half intervals along their normals (d0/sqrt 2 at a right angle).
+// Oracle: sum_w l_w n_w is the integral of the normal along the polyline, exactly, since every half
+// interval is counted once: (0, 2) m for the box (left wall (1, 0) 1 m, floor (0, 1) 2 m, right
+// wall (-1, 0) 1 m).
+TEST(SetupBoundary, WallLengthsTileTheWallLine) {
+  FluidSetup s = test::setup_with_d0(0.01);
+  build_initial_state(test::box_tank(), s);
+  const auto wall = with_role(s, ParticleRole::wall);
+  ASSERT_EQ(wall.size(), 401u);
+  EXPECT_NEAR(wall.front().wall_length_m, 0.005, 1e-15);
+  EXPECT_NEAR(wall.back().wall_length_m, 0.005, 1e-15);
+  EXPECT_NEAR(wall[50].wall_length_m, 0.01, 1e-15);
+  EXPECT_NEAR(wall[100].wall_length_m, 0.01 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(wall[300].wall_length_m, 0.01 / std::sqrt(2.0), 1e-15);
+  Vec2 sum = Vec2::Zero();
+  for (const auto& p : wall) sum += p.wall_length_m * p.normal;
+  EXPECT_NEAR(sum.x(), 0.0, 1e-12);
+  EXPECT_NEAR(sum.y(), 2.0, 1e-12);
+  // The paddle line, 0.6 m at d0: its ends stand for half an interval, the lengths sum to 0.6 m.
+  FluidSetup f = test::setup_with_d0(0.01);
+  build_initial_state(test::ramp_flume(), f);
+  const auto paddle = with_role(f, ParticleRole::paddle);
+  ASSERT_EQ(paddle.size(), 61u);
+  double length = 0.0;
+  for (const auto& p : paddle) length += p.wall_length_m;
+  EXPECT_NEAR(length, 0.6, 1e-12);
+  EXPECT_NEAR(paddle.front().wall_length_m, 0.005, 1e-15);
+}
+
 TEST(SetupBoundary, PaddleLineLayersNormalAndName) {
   FluidSetup s = test::setup_with_d0(0.01);
   s.physics.walls.layers = 2;

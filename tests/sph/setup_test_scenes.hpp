@@ -21,6 +21,18 @@ inline FluidSetup setup_with_d0(double d0_m) {
   return s;
 }
 
+// A tank of the given length with a paddle line at x = 0 (the paddle's rest), a floor and an end
+// wall of the given height, filled to level_m (the still-water tests' tank).
+inline Geometry paddle_tank(double length_m, double height_m, double level_m) {
+  Geometry g;
+  g.domain = {-0.1, length_m + 0.1, -0.1, height_m + 0.2};
+  g.walls.push_back({"floor", {Vec2(0.0, 0.0), Vec2(length_m, 0.0)}});
+  g.walls.push_back({"end_wall", {Vec2(length_m, 0.0), Vec2(length_m, height_m)}});
+  g.paddle = {true, 0.0, 0.0, height_m};
+  g.fills.push_back({"water", {Vec2(0, 0), Vec2(length_m, 0), Vec2(length_m, height_m), Vec2(0, height_m)}, level_m});
+  return g;
+}
+
 // A flume with a flat floor, a 1:2 ramp and a flat crest, a paddle at x = 0.2 and an end wall; the
 // fill is the trapezoid above the floor and ramp up to 0.3 m.
 inline Geometry ramp_flume() {

@@ -226,6 +226,28 @@ TEST(StabilityHardCases, SteepWaveHitsTheVerticalWallWithoutTrip) {
   expect_stable(s, t_end);
 }
 
+// The repulsive walls' pressure term with the corrections that make still water hydrostatic
+// (walls.pressure_term, kernel gradient correction, delta-SPH with its hydrostatic correction;
+// StillWater.RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Percent) on the hard cases:
+// the term must not make an impact or a breaking wave unstable. The overtopping jet is left out: no
+// repulsive-wall variant runs it (above); with the term a particle of the falling column crosses the
+// crest's convex corner at t = 0.28 s (0.18 s without it).
+void use_wall_pressure_term(PhysicsConfig& p) {
+  p.walls.pressure_term = true;
+  p.kernel.gradient_correction = true;
+  p.density.name = "delta_sph";
+  p.density.hydrostatic_correction = true;
+}
+
+TEST(StabilityHardCases, WallPressureTermRunsTheHardCasesWithoutTrip) {
+  const RunSummary dam = run(dam_break_wall(use_wall_pressure_term), 1.2, nullptr);
+  expect_stable(dam, 1.2);
+  EXPECT_LT(energy(dam.end), energy(dam.start));
+  const Wave plunging{0.08, 1.0, 1.0}, standing{0.05, 0.8, 0.8};
+  expect_stable(run(piston_flume(true, use_wall_pressure_term), 2.5, &plunging), 2.5);
+  expect_stable(run(piston_flume(false, use_wall_pressure_term), 2.0, &standing), 2.0);
+}
+
 // Not a CI test (minutes): the stabilising options on the four cases, a line each (docs/stability.md).
 // Run: sph_tests --gtest_also_run_disabled_tests --gtest_filter='*OptionSweep*'
 TEST(StabilityHardCases, DISABLED_OptionSweep) {
@@ -254,6 +276,11 @@ TEST(StabilityHardCases, DISABLED_OptionSweep) {
          p.density.name = "delta_sph";
          p.viscosity.alpha *= 2.0;
        }},
+      {"walls.pressure_term + delta_sph", [](PhysicsConfig& p) {
+         p.walls.pressure_term = true;
+         p.density.name = "delta_sph";
+       }},
+      {"walls.pressure_term + gradient correction + hydrostatic delta_sph", use_wall_pressure_term},
   };
   const Wave plunging{0.08, 1.0, 1.0}, standing{0.05, 0.8, 0.8};
   std::printf("case | variant | reached t [s] / end | first trip | rho/rho0 range | max E excess "

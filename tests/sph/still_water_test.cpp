@@ -7,6 +7,8 @@
 // average of the particle pressures at points of the bulk (> 3 d0 from walls and surface).
 
 #include "sph/fluid.hpp"
+#include "sph/setup/geometry.hpp"
+#include "setup_test_scenes.hpp"
 #include "test_tank.hpp"
 
 #include <gtest/gtest.h>
@@ -58,7 +60,7 @@ struct Corrections {
   bool hydrostatic = false;
 };
 
-StillWaterResult run_still_water(const std::string& walls, double duration_s, Corrections corr = {}) {
+PhysicsConfig still_water_physics(const std::string& walls, Corrections corr) {
   PhysicsConfig physics;
   physics.walls.name = walls;
   physics.kernel.gradient_correction = corr.gradient;
@@ -69,11 +71,41 @@ StillWaterResult run_still_water(const std::string& walls, double duration_s, Co
   physics.density.name = "delta_sph";
   physics.density.delta = 0.1;
   physics.threads = 1;   // the CI machine is small and shared; results do not depend on it
+  return physics;
+}
+
+StillWaterResult measure_still_water(const FluidSetup& setup, double length_m, double duration_s,
+                                     const std::string& label);
+
+StillWaterResult run_still_water(const std::string& walls, double duration_s, Corrections corr = {}) {
+  const PhysicsConfig physics = still_water_physics(walls, corr);
   test::TankSpec tank;
-  const FluidSetup setup = test::make_tank(tank, physics);
+  const std::string label = walls + (corr.gradient ? " +kgc" : "") + (corr.hydrostatic ? " +hydrostatic" : "");
+  return measure_still_water(test::make_tank(tank, physics), tank.length_m, duration_s, label);
+}
+
+// The same tank (0.4 m long, 0.145 m deep, d0 = 0.01 m) made by sph/setup's builder, as a scene makes
+// it: a paddle line at x = 0, floor and end wall, the first fluid row and column d0/2 from the wall
+// lines (the hand-built tank leaves d0).
+StillWaterResult run_still_water_built(const PhysicsConfig& physics, double duration_s, const std::string& label) {
+  const double d0 = 0.01, length = 0.4, height = 0.3, level = 0.145;
+  FluidSetup setup;
+  setup.d0_m = d0;
+  setup.still_water_level_m = level;
+  setup.physics = physics;
+  setup.physics.eos.depth_ref_m = level;
+  Geometry g = test::paddle_tank(length, height, level);
+  g.lattice_origin_m = Vec2(0.0, 0.0);
+  build_initial_state(g, setup);
+  return measure_still_water(setup, length, duration_s, label + " (builder)");
+}
+
+StillWaterResult measure_still_water(const FluidSetup& setup, double length_m, double duration_s,
+                                     const std::string& label) {
   Fluid fluid(setup);
-  const double d0 = tank.d0_m;
-  const std::size_t top_count = static_cast<std::size_t>(std::floor(tank.length_m / d0)) - 1;
+  const PhysicsConfig& physics = setup.physics;
+  const double d0 = setup.d0_m;
+  const std::size_t top_count = static_cast<std::size_t>(std::floor(length_m / d0)) - 1;
   const double surface0 = top_layer_mean_z(fluid, top_count) + 0.5 * d0;
   double surface_settled = surface0;
   StillWaterResult r;
@@ -95,7 +127,7 @@ StillWaterResult run_still_water(const std::string& walls, double duration_s, Co
   r.surface_drift_d0 = std::abs(surface - surface_settled) / d0;
   const double rho0 = physics.eos.rho0_kg_m3, g = physics.gravity_m_s2;
   const double scale = rho0 * g * surface;
-  for (double x = 3.5 * d0; x < tank.length_m - 3 * d0; x += 2 * d0) {
+  for (double x = 3.5 * d0; x < length_m - 3 * d0; x += 2 * d0) {
     for (double z = 3.5 * d0; z < surface - 3 * d0; z += 2 * d0) {
       const double err = std::abs(probe_pressure(fluid, Vec2(x, z)) - rho0 * g * (surface - z)) / scale;
       r.max_probe_pressure_error = std::max(r.max_probe_pressure_error, err);
@@ -105,19 +137,18 @@ StillWaterResult run_still_water(const std::string& walls, double duration_s, Co
   for (std::size_t i = 0; i < v.size; ++i) {
     if (v.role[i] != ParticleRole::fluid) continue;
     const double x = v.x[i], z = v.z[i];
-    if (!(x > 3 * d0 && x < tank.length_m - 3 * d0 && z > 3 * d0 && z < surface - 3 * d0)) continue;
+    if (!(x > 3 * d0 && x < length_m - 3 * d0 && z > 3 * d0 && z < surface - 3 * d0)) continue;
     const double err = std::abs(v.p[i] - rho0 * g * (surface - z)) / scale;
     r.max_particle_pressure_error = std::max(r.max_particle_pressure_error, err);
   }
   const Diagnostics d = fluid.diagnostics();
   r.in_walls = d.particles_in_walls;
   r.lost = d.particles_lost;
-  std::printf("[still water %s%s%s] t = %.3f s, %lld steps: probe pressure error max %.4f, particle "
+  std::printf("[still water %s] t = %.3f s, %lld steps: probe pressure error max %.4f, particle "
               "pressure error max %.4f (of rho0 g H); surface settling %.3f d0 in 0.5 s, then "
               "drift %.3f d0; KE [0.5,1] s %.3e J/m, last 0.5 s %.3e J/m; in walls %lld, lost "
               "%lld\n",
-              walls.c_str(), corr.gradient ? " +kgc" : "", corr.hydrostatic ? " +hydrostatic" : "",
-              fluid.time_s(), static_cast<long long>(fluid.steps()),
+              label.c_str(), fluid.time_s(), static_cast<long long>(fluid.steps()),
               r.max_probe_pressure_error, r.max_particle_pressure_error, r.settling_d0,
               r.surface_drift_d0, r.ke_early, r.ke_late, static_cast<long long>(r.in_walls),
               static_cast<long long>(r.lost));
@@ -130,7 +161,8 @@ StillWaterResult run_still_water(const std::string& walls, double duration_s, Co
 // Without corrections the 2% pressure target is NOT met (measured 5.3% repulsive, 4.9% dynamic, see
 // the report and docs/physics.md); the active tests guard the measured level (6%) so a regression
 // shows, and the DISABLED_ tests below keep the 2% target runnable (--gtest_also_run_disabled_tests).
-// With the gradient and hydrostatic corrections the dynamic boundary meets it (tested below).
+// With the gradient and hydrostatic corrections the dynamic boundary meets it, and so do the repulsive
+// walls with their pressure term (both tested below).
 constexpr double kPressureTarget = 0.02;
 constexpr double kPressureMeasuredLevel = 0.06;
 
@@ -172,6 +204,20 @@ TEST(StillWater, DynamicBoundaryWithGradientAndHydrostaticCorrectionsPressureWit
 TEST(StillWater, DISABLED_RepulsiveWallsWithGradientCorrectionPressureWithin2Percent) {
   EXPECT_LT(run_still_water("repulsive_walls", 2.0, Corrections{true, false}).max_probe_pressure_error,
             kPressureTarget);
+}
+
+// Repulsive walls with their pressure term (walls.pressure_term: the pressure, hydrostatic gradient
+// and continuity of the fluid the kernel misses behind the wall line; repulsive_walls.hpp) and both
+// corrections meet the target on the builder's tank, whose fluid starts d0/2 from the wall lines as
+// the boundary integral assumes. Measured 1.15 % at 2 s, 0.89 % at 5 s (1.34 % and 1.48 % in the
+// scene's 1 m tank, cases/still_water/repulsive_corrected.yaml); without the gradient correction
+// 3.02 %, without the pressure term 3.78 %.
+TEST(StillWater, RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Percent) {
+  PhysicsConfig physics = still_water_physics("repulsive_walls", Corrections{true, true});
+  physics.walls.pressure_term = true;
+  const StillWaterResult r = run_still_water_built(physics, 2.0, "repulsive_walls +pressure_term +kgc +hydrostatic");
+  EXPECT_LT(r.max_probe_pressure_error, kPressureTarget);
+  expect_hydrostatic(r);
 }
 
 }  // namespace
