@@ -124,8 +124,11 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
       double drho = sum.drho[k];
       if (walls_pressure) {
         // Repulsive walls with the pressure term: the continuity sum over the fluid the kernel
-        // misses behind the wall line, rho_a sum_w (u_w - u_a) . n_w W_aw l_w (repulsive_walls.hpp).
+        // misses behind the wall line, rho_a sum_w (u_w - u_a) . n_w W_aw l_w (repulsive_walls.hpp),
+        // applied where it compresses or while rho_a > rho0: it stands for fluid pressing on the
+        // wall, and must not drain a splash particle leaving a wall.
         while (c.fs[cell + 1] <= i) ++cell;
+        double wall_drho = 0.0;
         const RepulsiveWalls& walls = *c.m.repulsive_walls;
         const std::size_t nf = ps.fluid_count;
         for_each_neighbour_range(grid, c.bs, col, cell - col * grid.rows,
@@ -135,10 +138,11 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
             const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
             const double r2 = dx * dx + dz * dz;
             if (dx * nx + dz * nz <= 0.0 || r2 >= support2) continue;
-            drho += ps.rho[i] * ((ps.u[j] - ps.u[i]) * nx + (ps.w[j] - ps.w[i]) * nz) *
-                    c.kernel.w(r2) * walls.wall_length_by_id[ps.id[j]];
+            wall_drho += ps.rho[i] * ((ps.u[j] - ps.u[i]) * nx + (ps.w[j] - ps.w[i]) * nz) *
+                         c.kernel.w(r2) * walls.wall_length_by_id[ps.id[j]];
           }
         });
+        if (wall_drho > 0.0 || ps.rho[i] > c.m.eos.rho0_kg_m3) drho += wall_drho;
       }
       ps.drho[i] = static_cast<float>(drho);
       if constexpr (kSps) {
