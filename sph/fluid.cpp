@@ -187,7 +187,7 @@ std::size_t Fluid::memory_bytes() const {
   const auto add = [&](const auto& v) { bytes += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&ps.x, &ps.z, &ps.u, &ps.w, &ps.rho, &ps.p, &ps.mass, &ps.x0, &ps.z0,
                         &ps.u0, &ps.w0, &ps.rho0, &ps.p_over_rho2, &ps.rest_x, &ps.rest_z,
-                        &ps.normal_x, &ps.normal_z})
+                        &ps.normal_x, &ps.normal_z, &ps.wall_p})
     add(*v);
   for (const auto* v : {&ps.ax, &ps.az, &ps.drho, &ps.sps_xx, &ps.sps_xz, &ps.sps_zz, &ps.xsph_u,
                         &ps.xsph_w, &ps.kgc_xx, &ps.kgc_xz, &ps.kgc_zz})

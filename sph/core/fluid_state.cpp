@@ -95,6 +95,9 @@ FluidState::FluidState(FluidSetup s)
     // The builder leaves the first fluid row d0/2 from the wall line (sph/setup).
     model.repulsive_walls->choose_strength(phys.walls.strength, 0.5 * d0_m, phys.gravity_m_s2);
     if (phys.walls.pressure_term) {
+      // The sums along the wall line stand for everything behind it: a second layer would count it twice.
+      require(phys.walls.layers == 1, "walls.pressure_term: expected walls.layers 1 with repulsive_walls, got " +
+                                          std::to_string(phys.walls.layers));
       RepulsiveWalls& w = *model.repulsive_walls;
       w.use_pressure_term();
       w.wall_length_by_id.assign(setup.particles.size(), 0.0);
@@ -169,6 +172,7 @@ FluidState::FluidState(FluidSetup s)
     allocate(ps.kgc_xz, n, 0.0f);
   }
   for (auto* v : {&ps.rest_x, &ps.rest_z, &ps.normal_x, &ps.normal_z}) allocate(*v, nb, 0.0);
+  if (model.repulsive_walls && model.repulsive_walls->pressure_term) allocate(ps.wall_p, nb, 0.0);
 
   const double fluid_mass = rho0 * d0_m * d0_m;
   const double spacing = phys.walls.spacing_coef * d0_m;

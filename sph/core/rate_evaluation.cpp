@@ -244,10 +244,10 @@ template <class V, class K, class Visc>
             const double psi = dx * nx + dz * nz;
             const double xi = dz * nx - dx * nz;
             if (walls->pressure_term && psi > 0.0 && dx * dx + dz * dz < support2) {
-              // The fluid the kernel misses behind the wall line (repulsive_walls.hpp); ps.p of a
-              // wall particle is its wall pressure (wall_pressure_pass).
+              // The fluid the kernel misses behind the wall line (repulsive_walls.hpp), with the
+              // wall pressure of wall_pressure_pass.
               const double acc = RepulsiveWalls::pressure_acceleration(
-                  p_a, ps.p[j], ps.rho[i], c.kernel.w(dx * dx + dz * dz),
+                  p_a, ps.wall_p[kb], ps.rho[i], c.kernel.w(dx * dx + dz * dz),
                   walls->wall_length_by_id[ps.id[j]]);
               ax += acc * nx;
               az += acc * nz;
@@ -331,7 +331,7 @@ TimeStepLimits momentum_pass(const RateModel& m, const K& kernel, const Visc& vi
 // Repulsive walls with the pressure term: the pressure at every wall particle w, the Shepard average
 // of the fluid pressures in front of it, each extrapolated hydrostatically to the wall point,
 //   P_w = max(sum_b (P_b + rho_b g (z_b - z_w)) W_bw V_b / sum_b W_bw V_b, 0),  (r_b - r_w) . n_w > 0,
-// stored in ps.p of the wall particle (0 where no fluid is near). repulsive_walls.hpp.
+// stored in ps.wall_p (0 where no fluid is near). repulsive_walls.hpp.
 template <class K>
 void wall_pressure_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists,
                         ParticleStore& ps) {
@@ -358,7 +358,7 @@ void wall_pressure_pass(const RateModel& m, const K& kernel, const NeighbourList
             sum_w += wv;
           }
         });
-        ps.p[j] = sum_w > 0.0 ? std::max(sum_pw / sum_w, 0.0) : 0.0;
+        ps.wall_p[j - nf] = sum_w > 0.0 ? std::max(sum_pw / sum_w, 0.0) : 0.0;
       }
     }
   }

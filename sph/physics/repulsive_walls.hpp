@@ -41,11 +41,16 @@
 //   a_wall = (P_a + P_w)/rho_a  sum_w W(|r_a - r_w|) l_w n_w,   over boundary particles w with
 //            (r_a - r_w) . n_w > 0 and |r_a - r_w| < 2h,
 // l_w the length of wall line w stands for (half of each interval it joins, sph/setup), P_w the
-// pressure extrapolated hydrostatically from a to the wall point, max(P_a + rho_a g (z_a - z_w), 0);
-// P_a + P_w is taken >= 0 (the wall pushes, never pulls). On the seed's lattice 0.5 d0 from a floor
-// this and the volume term below cancel the one-sided pull to within 6 m/s^2 (157 m/s^2 at 0.2 m
-// depth), so the repulsion is only a guard: eps(z) loses its depth term (eps_z = e_s) and e_s is
-// the seed's 0.02 (use_pressure_term).
+// wall pressure: the Shepard average of the fluid pressures in front of w, each extrapolated
+// hydrostatically to the wall point (wall_pressure_pass in sph/core/rate_evaluation.cpp; taken from
+// P_a instead, it made the wall push harder the more a particle was compressed, an instability).
+// P_a + P_w is taken >= 0 (the wall pushes, never pulls). Two more terms complete it: the
+// hydrostatic pressure gradient of the missing fluid, a += g z^ V_a with V_a the kernel volume behind the wall (missing_volume), and its continuity,
+// drho_a/dt += rho_a sum_w (u_w - u_a) . n_w W_aw l_w, applied where it compresses or while
+// rho_a > rho0 (density_column). With one layer of wall particles only (a second would count twice).
+// On the builder's lattice 0.5 d0 from a floor the pressure and volume terms cancel the one-sided
+// pull to within 6 m/s^2 (157 m/s^2 at 0.2 m depth), so the repulsion is only a guard: eps(z)
+// loses its depth term (eps_z = e_s) and e_s is the seed's 0.02 (use_pressure_term).
 
 #include <algorithm>
 #include <cmath>
@@ -125,8 +130,6 @@ struct RepulsiveWalls {
         u_perp > 0.0 ? 0.0 : std::min(std::abs(20.0 * u_perp) / approach_speed_m_s, max_approach_eps);
     return r * p * (eps_z + eps_u) * mass_ratio;
   }
-  // The pressure term's acceleration along n_w [m/s^2] of fluid particle a (pressure p_a, density
-  // rho_a) from boundary particle w (wall pressure p_w): w_aw = W(|r_a - r_w|), length = l_w.
   // The kernel's volume behind wall particle w, int_0^2h W(|r_aw + s n_w|) ds l_w, by the midpoint
   // rule in kMissingVolumeSamples steps (dx, dz: r_a - r_w; W is 0 past the support).
   static constexpr int kMissingVolumeSamples = 8;
@@ -143,6 +146,8 @@ struct RepulsiveWalls {
     }
     return sum * ds * length_m;
   }
+  // The pressure term's acceleration along n_w [m/s^2] of fluid particle a (pressure p_a, density
+  // rho_a) from boundary particle w (wall pressure p_w): w_aw = W(|r_a - r_w|), length = l_w.
   static double pressure_acceleration(double p_a, double p_w, double rho_a, double w_aw,
                                       double length_m) {
     return std::max(p_a + p_w, 0.0) / rho_a * w_aw * length_m;
