@@ -137,7 +137,7 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
             const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
             const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
             const double r2 = dx * dx + dz * dz;
-            if (dx * nx + dz * nz <= 0.0 || r2 >= support2) continue;
+            if (!walls.pressure_acts(dx * nx + dz * nz) || r2 >= support2) continue;
             wall_drho += ps.rho[i] * ((ps.u[j] - ps.u[i]) * nx + (ps.w[j] - ps.w[i]) * nz) *
                          c.kernel.w(r2) * walls.wall_length_by_id[ps.id[j]];
           }
@@ -243,7 +243,7 @@ template <class V, class K, class Visc>
             const double dx = xa - ps.x[j], dz = za - ps.z[j];
             const double psi = dx * nx + dz * nz;
             const double xi = dz * nx - dx * nz;
-            if (walls->pressure_term && psi > 0.0 && dx * dx + dz * dz < support2) {
+            if (walls->pressure_term && walls->pressure_acts(psi) && dx * dx + dz * dz < support2) {
               // The fluid the kernel misses behind the wall line (repulsive_walls.hpp), with the
               // wall pressure of wall_pressure_pass.
               const double acc = RepulsiveWalls::pressure_acceleration(

@@ -39,7 +39,7 @@
 // the missing part of the sum into a line integral along the wall (the boundary integral of
 // Kulasegaram et al. 2004, Ferrand et al. 2013, here without their renormalisation):
 //   a_wall = (P_a + P_w)/rho_a  sum_w W(|r_a - r_w|) l_w n_w,   over boundary particles w with
-//            (r_a - r_w) . n_w > 0 and |r_a - r_w| < 2h,
+//            psi = (r_a - r_w) . n_w > -db (in front, or just behind: pressure_acts) and |r_a - r_w| < 2h,
 // l_w the length of wall line w stands for (half of each interval it joins, sph/setup), P_w the
 // wall pressure: the Shepard average of the fluid pressures in front of w, each extrapolated
 // hydrostatically to the wall point (wall_pressure_pass in sph/core/rate_evaluation.cpp; taken from
@@ -130,6 +130,13 @@ struct RepulsiveWalls {
         u_perp > 0.0 ? 0.0 : std::min(std::abs(20.0 * u_perp) / approach_speed_m_s, max_approach_eps);
     return r * p * (eps_z + eps_u) * mass_ratio;
   }
+  // The pressure term acts on a fluid particle in front of the wall line and on one just behind it
+  // (psi > -spacing, as the repulsion): a particle pressed just behind the line by the fluid's
+  // one-sided pull would otherwise lose the term that balanced it and be pushed through (measured:
+  // a particle under the moving paddle's toe, lost behind it at t = 17.6 s in the semi-infinite
+  // flume and at 11.4 s in the LNEC case at H/d0 = 20, with the term only for psi > 0).
+  bool pressure_acts(double psi) const { return psi > -spacing_m; }
+
   // The kernel's volume behind wall particle w, int_0^2h W(|r_aw + s n_w|) ds l_w, by the midpoint
   // rule in kMissingVolumeSamples steps (dx, dz: r_a - r_w; W is 0 past the support).
   static constexpr int kMissingVolumeSamples = 8;
