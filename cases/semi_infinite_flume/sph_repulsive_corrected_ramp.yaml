@@ -32,9 +32,10 @@ physics:
   # the run at t = 7.82 s (a particle behind the moving paddle near the surface); the hardened walls
   # (the default) at 22.05 s (a particle sliding down the far wall, on its line). Up to 5 tolerated.
   # (sph_wendland.yaml: with 5 it stopped at t = 35.24 s); 10 are tolerated.
-  # With the walls' pressure term one particle went under the paddle at its toe and fell out of the
-  # domain behind it at t = 17.65 s (lost); up to 5 lost particles are tolerated.
-  monitors: {max_particles_in_walls: 10, max_lost_particles: 5}
+  # With the walls' pressure term acting in front of the wall line only, particles went under the
+  # paddle's toe and fell out of the domain behind it (6 lost by t = 17.65 s); since it also acts
+  # just behind the line (RepulsiveWalls::pressure_acts) none is lost and at most 1 is in a wall.
+  monitors: {max_particles_in_walls: 10}
   # The seed's kernel with the gradient correction: a quarter of its uncorrected wave decay
   # (docs/wave_decay.md, kgc_cfl04).
   kernel: {name: quadratic, h_coef: 0.92, gradient_correction: true}
