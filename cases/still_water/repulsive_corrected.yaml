@@ -2,7 +2,7 @@
 # (walls.pressure_term: the pressure, hydrostatic gradient and continuity of the fluid the kernel
 # misses behind the wall line), the kernel gradient correction and delta-SPH with its hydrostatic
 # correction, artificial viscosity 0.1. The same tank as scene.yaml. Measured: largest bulk probe
-# error 1.34 % of rho0 g H at 2 s, 1.48 % at 5 s (cases/still_water/README.md).
+# error 1.36 % of rho0 g H at 2 s, 1.40 % at 5 s (cases/still_water/README.md).
 name: still_water_repulsive_corrected
 description: >
   A 1 m long tank filled to 0.2 m, repulsive walls with their pressure term, kernel gradient

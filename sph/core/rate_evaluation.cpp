@@ -101,8 +101,6 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
   const SpsViscosity* sps = std::get_if<SpsViscosity>(&c.m.viscosity);
   ColumnCursors fluid(grid, c.fs, col), boundary(grid, c.bs, col);
   const std::uint32_t begin = c.fs[col * grid.rows], end = c.fs[(col + 1) * grid.rows];
-  const bool walls_pressure = c.m.repulsive_walls && c.m.repulsive_walls->pressure_term;
-  int cell = col * grid.rows;   // the cell of gatherer i (walked along with i)
   for (std::uint32_t i0 = begin; i0 < end; i0 += kBlock) {
     const std::uint32_t n = std::min(kBlock, end - i0);
     const GathererBlock<V> a = gatherer_block<V>(f, i0, false);
@@ -121,30 +119,7 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
     }
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t i = i0 + k;
-      double drho = sum.drho[k];
-      if (walls_pressure) {
-        // Repulsive walls with the pressure term: the continuity sum over the fluid the kernel
-        // misses behind the wall line, rho_a sum_w (u_w - u_a) . n_w W_aw l_w (repulsive_walls.hpp),
-        // applied where it compresses or while rho_a > rho0: it stands for fluid pressing on the
-        // wall, and must not drain a splash particle leaving a wall.
-        while (c.fs[cell + 1] <= i) ++cell;
-        double wall_drho = 0.0;
-        const RepulsiveWalls& walls = *c.m.repulsive_walls;
-        const std::size_t nf = ps.fluid_count;
-        for_each_neighbour_range(grid, c.bs, col, cell - col * grid.rows,
-                                 [&](std::uint32_t b, std::uint32_t e, int) {
-          for (std::uint32_t j = b; j < e; ++j) {
-            const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
-            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-            const double r2 = dx * dx + dz * dz;
-            if (!walls.pressure_acts(dx * nx + dz * nz) || r2 >= support2) continue;
-            wall_drho += ps.rho[i] * ((ps.u[j] - ps.u[i]) * nx + (ps.w[j] - ps.w[i]) * nz) *
-                         c.kernel.w(r2) * walls.wall_length_by_id[ps.id[j]];
-          }
-        });
-        if (wall_drho > 0.0 || ps.rho[i] > c.m.eos.rho0_kg_m3) drho += wall_drho;
-      }
-      ps.drho[i] = static_cast<float>(drho);
+      ps.drho[i] = static_cast<float>(sum.drho[k]);
       if constexpr (kSps) {
         const SpsStress st =
             sps->stress(sum.dudx[k], sum.dudz[k], sum.dwdx[k], sum.dwdz[k], ps.rho[i]);
@@ -230,7 +205,8 @@ template <class V, class K, class Visc>
         ax = cx;
       }
       const double c_a = eos.sound_speed_m_s(ps.rho[i]);
-      double missing_volume = 0.0;   // the kernel's volume behind the wall lines (pressure term)
+      double missing_volume = 0.0;   // the pressure term's kernel volume behind the wall lines
+      double wall_drho = 0.0;        // and its continuity sum
       if (!c.dynamic) {
         // Repulsive walls (Monaghan & Kos 1999): few pairs, scalar loop.
         const double xa = ps.x[i], za = ps.z[i], ua = ps.u[i], wa = ps.w[i];
@@ -243,19 +219,20 @@ template <class V, class K, class Visc>
             const double dx = xa - ps.x[j], dz = za - ps.z[j];
             const double psi = dx * nx + dz * nz;
             const double xi = dz * nx - dx * nz;
-            if (walls->pressure_term && walls->pressure_acts(psi) && dx * dx + dz * dz < support2) {
+            const double u_perp = (ua - ps.u[j]) * nx + (wa - ps.w[j]) * nz;
+            const double r2 = dx * dx + dz * dz;
+            if (walls->pressure_term && walls->pressure_acts(psi) && r2 < support2) {
               // The fluid the kernel misses behind the wall line (repulsive_walls.hpp), with the
-              // wall pressure of wall_pressure_pass.
-              const double acc = RepulsiveWalls::pressure_acceleration(
-                  p_a, ps.wall_p[kb], ps.rho[i], c.kernel.w(dx * dx + dz * dz),
-                  walls->wall_length_by_id[ps.id[j]]);
+              // wall pressure of wall_pressure_pass: pressure, hydrostatic gradient, continuity.
+              const double w_l = c.kernel.w(r2) * walls->wall_length_by_id[ps.id[j]];
+              const double acc = RepulsiveWalls::pressure_acceleration(p_a, ps.wall_p[kb], ps.rho[i], w_l);
               ax += acc * nx;
               az += acc * nz;
               missing_volume += RepulsiveWalls::missing_volume(c.kernel, dx, dz, nx, nz, support2,
                                                                walls->wall_length_by_id[ps.id[j]]);
+              wall_drho -= ps.rho[i] * u_perp * w_l;   // rho_a (u_w - u_a) . n_w W_aw l_w
             }
             if (!walls->acts(psi, xi)) continue;
-            const double u_perp = (ua - ps.u[j]) * nx + (wa - ps.w[j]) * nz;
             const double ratio = ps.mass[j] / (ps.mass[i] + ps.mass[j]);
             const double acc = walls->acceleration(psi, xi, u_perp, za, c_a, ratio);
             ax += acc * nx;
@@ -263,8 +240,14 @@ template <class V, class K, class Visc>
           }
         });
       }
-      // The hydrostatic pressure gradient of the fluid behind the wall (repulsive_walls.hpp).
-      if (walls != nullptr && walls->pressure_term) az += g * missing_volume;
+      if (walls != nullptr && walls->pressure_term) {
+        // The hydrostatic pressure gradient of the fluid behind the wall, and its continuity, applied
+        // where it compresses or while rho_a > rho0: it stands for fluid pressing on the wall and
+        // must not drain a splash particle leaving one (repulsive_walls.hpp). ps.drho holds the
+        // density pass's sum.
+        az += g * missing_volume;
+        if (wall_drho > 0.0 || ps.rho[i] > eos.rho0_kg_m3) ps.drho[i] = static_cast<float>(ps.drho[i] + wall_drho);
+      }
       az -= g;
       ps.ax[i] = static_cast<float>(ax);
       ps.az[i] = static_cast<float>(az);

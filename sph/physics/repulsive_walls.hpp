@@ -47,7 +47,7 @@
 // P_a + P_w is taken >= 0 (the wall pushes, never pulls). Two more terms complete it: the
 // hydrostatic pressure gradient of the missing fluid, a += g z^ V_a with V_a the kernel volume behind the wall (missing_volume), and its continuity,
 // drho_a/dt += rho_a sum_w (u_w - u_a) . n_w W_aw l_w, applied where it compresses or while
-// rho_a > rho0 (density_column). With one layer of wall particles only (a second would count twice).
+// rho_a > rho0 (all three summed in momentum_column). With one layer of wall particles only (a second would count twice).
 // On the builder's lattice 0.5 d0 from a floor the pressure and volume terms cancel the one-sided
 // pull to within 6 m/s^2 (157 m/s^2 at 0.2 m depth), so the repulsion is only a guard: eps(z)
 // loses its depth term (eps_z = e_s) and e_s is the seed's 0.02 (use_pressure_term).
@@ -154,10 +154,9 @@ struct RepulsiveWalls {
     return sum * ds * length_m;
   }
   // The pressure term's acceleration along n_w [m/s^2] of fluid particle a (pressure p_a, density
-  // rho_a) from boundary particle w (wall pressure p_w): w_aw = W(|r_a - r_w|), length = l_w.
-  static double pressure_acceleration(double p_a, double p_w, double rho_a, double w_aw,
-                                      double length_m) {
-    return std::max(p_a + p_w, 0.0) / rho_a * w_aw * length_m;
+  // rho_a) from boundary particle w (wall pressure p_w): w_l = W(|r_a - r_w|) l_w.
+  static double pressure_acceleration(double p_a, double p_w, double rho_a, double w_l) {
+    return std::max(p_a + p_w, 0.0) / rho_a * w_l;
   }
 };
 

@@ -209,9 +209,9 @@ TEST(StillWater, DISABLED_RepulsiveWallsWithGradientCorrectionPressureWithin2Per
 // Repulsive walls with their pressure term (walls.pressure_term: the pressure, hydrostatic gradient
 // and continuity of the fluid the kernel misses behind the wall line; repulsive_walls.hpp) and both
 // corrections meet the target on the builder's tank, whose fluid starts d0/2 from the wall lines as
-// the boundary integral assumes. Measured 1.15 % at 2 s, 0.89 % at 5 s (1.34 % and 1.48 % in the
+// the boundary integral assumes. Measured 1.17 % at 2 s, 0.88 % at 5 s (1.36 % and 1.40 % in the
 // scene's 1 m tank, cases/still_water/repulsive_corrected.yaml); without the gradient correction
-// 3.02 %, without the pressure term 3.78 %.
+// 2.97 %, without the pressure term 3.78 %.
 TEST(StillWater, RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Percent) {
   PhysicsConfig physics = still_water_physics("repulsive_walls", Corrections{true, true});
   physics.walls.pressure_term = true;

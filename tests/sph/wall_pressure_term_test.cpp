@@ -83,8 +83,8 @@ TEST(WallPressureTerm, WallSumsMatchTheIntegralsBehindAStraightWall) {
 // The wall pushes, never pulls: a tensile particle next to an empty wall gets no pressure force, and
 // the force is the mean of the two pressures times the line weight.
 TEST(WallPressureTerm, PressureAccelerationPushesOnlyAndAveragesBothPressures) {
-  EXPECT_EQ(RepulsiveWalls::pressure_acceleration(-500.0, 0.0, 1000.0, 30.0, 0.01), 0.0);
-  EXPECT_NEAR(RepulsiveWalls::pressure_acceleration(1000.0, 1200.0, 1000.0, 30.0, 0.01),
+  EXPECT_EQ(RepulsiveWalls::pressure_acceleration(-500.0, 0.0, 1000.0, 30.0 * 0.01), 0.0);
+  EXPECT_NEAR(RepulsiveWalls::pressure_acceleration(1000.0, 1200.0, 1000.0, 30.0 * 0.01),
               2200.0 / 1000.0 * 30.0 * 0.01, 1e-12);
 }
 
