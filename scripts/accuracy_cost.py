@@ -17,8 +17,7 @@ Points (names): res_H10, res_H15, res_H20, res_H30, res_H40 (H/d0 = 10 ... 40, f
 labelled so), and at `--options-h` the options: opt_shepard_all, opt_shepard_near, opt_delta_sph,
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_hardened_walls,
 opt_wendland_h16, opt_quadratic_h13, opt_wendland_h16_hardened, opt_kgc_hardened,
-opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected,
-opt_repulsive_corrected_rho06 (the baseline is res_H<options-h>).
+opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the baseline is res_H<options-h>).
 A point that has not completed (interrupted, or still running) is reported with the throughput of its
 last progress line and an extrapolated cost.
 """
@@ -49,13 +48,14 @@ HARDENED_WALLS = {"name": "repulsive_walls", "strength": "hardened"}
 SEED_KERNEL_CORRECTED = {"name": "quadratic", "h_coef": 0.92, "gradient_correction": True}
 # The physics that meets the still-water 2 % target (docs/physics.md): dynamic boundary particles,
 # the kernel gradient correction and delta-SPH with its hydrostatic correction.
+HYDROSTATIC_DELTA_SPH = {"name": "delta_sph", "delta": 0.1, "hydrostatic_correction": True}
 DYNAMIC_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
                      "walls": {"name": "dynamic_boundary", "layers": 3},
-                     "density": {"name": "delta_sph", "delta": 0.1, "hydrostatic_correction": True}}
+                     "density": HYDROSTATIC_DELTA_SPH}
 # The repulsive walls that meet it too: their pressure term with the same two corrections.
 REPULSIVE_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
                        "walls": {**HARDENED_WALLS, "pressure_term": True},
-                       "density": {"name": "delta_sph", "delta": 0.1, "hydrostatic_correction": True}}
+                       "density": HYDROSTATIC_DELTA_SPH}
 OPTIONS = {
     "opt_shepard_all": {"density": {"name": "shepard_filter", "every_n_steps": 30}},
     "opt_shepard_near": {"density": {"name": "shepard_filter", "every_n_steps": 30,
@@ -75,10 +75,6 @@ OPTIONS = {
     "opt_kgc_hardened": {"kernel": SEED_KERNEL_CORRECTED, "walls": HARDENED_WALLS},
     "opt_dynamic_corrected": DYNAMIC_CORRECTED,
     "opt_repulsive_corrected": REPULSIVE_CORRECTED,
-    # The same with the density floor at 0.6 rho0: at H/d0 = 10 a pair of splash particles in the
-    # tank reached 0.7995 rho0 at t = 6.10 s and stopped the run.
-    "opt_repulsive_corrected_rho06": {**REPULSIVE_CORRECTED,
-                                      "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6}},
     # The same with the density monitor's floor at 0.6 rho0: at H/d0 = 20 one particle of the first
     # overtopping splash on the tank floor reached 0.797 rho0 at t = 5.83 s and stopped the run.
     "opt_dynamic_corrected_rho06": {**DYNAMIC_CORRECTED,
