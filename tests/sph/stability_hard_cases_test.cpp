@@ -231,7 +231,7 @@ TEST(StabilityHardCases, SteepWaveHitsTheVerticalWallWithoutTrip) {
 // StillWater.RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Percent) on the hard cases:
 // the term must not make an impact or a breaking wave unstable. The overtopping jet is left out: no
 // repulsive-wall variant runs it (above); with the term a particle of the falling column crosses the
-// crest's convex corner at t = 0.28 s (0.18 s without it).
+// crest's convex corner at t = 0.30 s (0.18 s without it).
 void use_wall_pressure_term(PhysicsConfig& p) {
   p.walls.pressure_term = true;
   p.kernel.gradient_correction = true;
