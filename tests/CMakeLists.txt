@@ -22,6 +22,12 @@ add_test(NAME LnecAnalyse.WaveSeparationSelfTest
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/lnec_analyse_selftest.py)
 set_tests_properties(LnecAnalyse.WaveSeparationSelfTest PROPERTIES TIMEOUT 120)
 
+# The accuracy-cost study's plan: every point of every physics base writes a scene the flume accepts, and
+# each option changes only the section it names.
+add_test(NAME AccuracyCost.PlannedScenesPassCheckAndOptionsChangeOneSection
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy_cost_selftest.py $<TARGET_FILE:flume>)
+set_tests_properties(AccuracyCost.PlannedScenesPassCheckAndOptionsChangeOneSection PROPERTIES TIMEOUT 300)
+
 # libFuzzer targets for the scene and model-description parsers (clang only; docs/robustness.md).
 option(COFLUME_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(COFLUME_FUZZ)

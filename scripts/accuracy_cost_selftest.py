@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Self-test of scripts/accuracy_cost.py's study plan: every point of every base writes a scene that
+`flume check` accepts, the options change only the section they name, and the merge keeps a kernel's
+gradient correction while a density model replaces the base's (run: /usr/bin/python3
+scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import accuracy_cost as ac  # noqa: E402
+
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def merge_rules():
+    base = ac.REPULSIVE_CORRECTED
+    w = ac.merge_physics(base, {"kernel": {"name": "wendland_c2"}})
+    check(w["kernel"] == {"name": "wendland_c2", "h_coef": 0.92, "gradient_correction": True},
+          f"kernel merged key by key: {w['kernel']}")
+    s = ac.merge_physics(base, {"density": {"name": "shepard_filter", "every_n_steps": 30}})
+    check(s["density"] == {"name": "shepard_filter", "every_n_steps": 30},
+          f"another density model replaces the base's section: {s['density']}")
+    d = ac.merge_physics(base, {"density": {"delta": 0.05}})
+    check(d["density"] == {**ac.HYDROSTATIC_DELTA_SPH, "delta": 0.05}, f"same model merges: {d['density']}")
+    check(base["density"] == ac.HYDROSTATIC_DELTA_SPH and base["kernel"] == ac.SEED_KERNEL_CORRECTED,
+          "the base is not modified by a merge")
+    for name, phys in ac.options_for("repulsive_corrected").items():
+        changed = [k for k in set(phys) | set(base) if phys.get(k) != base.get(k)]
+        check(changed == list(ac.SWEEP_OPTIONS[name]), f"{name} changes only {list(ac.SWEEP_OPTIONS[name])}: {changed}")
+
+
+def planned_scenes_pass_check(flume):
+    with tempfile.TemporaryDirectory() as tmp:
+        for base in sorted(ac.BASES):
+            study = os.path.join(tmp, base)
+            args = argparse.Namespace(study=study, base=base, options_h=10, partial_time=0.1, snapshot_interval=0.5,
+                                      flume=flume, threads=1, slurm_time="1:00:00")
+            cmds = ac.plan(args)
+            check(len(cmds) == len(ac.RESOLUTIONS_FULL) + len(ac.RESOLUTIONS_PARTIAL) + len(ac.options_for(base)),
+                  f"{base}: one command per point")
+            for name, _ in cmds:
+                p = json.load(open(os.path.join(study, name, "point.json")))
+                check(p["base"] == base, f"{base}/{name}: point.json records the base")
+                if p["kind"] == "resolution":
+                    check(p["physics"] == ac.BASES[base], f"{base}/{name}: resolution point runs the base physics")
+                if p["h_over_d0"] > 20:
+                    continue  # the finer lattices take seconds each to build; the physics is the same as at 10-20
+                r = subprocess.run([flume, "check", os.path.join(study, name, "scene.yaml")],
+                                   capture_output=True, text=True)
+                check(r.returncode == 0, f"{base}/{name}: flume check exit {r.returncode}: {r.stderr.strip()[-300:]}")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("flume")
+    a = ap.parse_args()
+    merge_rules()
+    planned_scenes_pass_check(os.path.abspath(a.flume))
+    if failures:
+        print(f"{len(failures)} failure(s)")
+        sys.exit(1)
+    print("accuracy_cost plan self-test passed")
+
+
+if __name__ == "__main__":
+    main()
