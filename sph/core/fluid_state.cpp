@@ -41,7 +41,7 @@ void validate(const FluidSetup& s) {
   require_known_name("kernel.name", p.kernel.name, known_kernels());
   require_known_name("viscosity.name", p.viscosity.name, known_viscosities());
   require_known_name("density.name", p.density.name, known_density_treatments());
-  require_known_name("time.name", p.time.name, known_time_integrators());
+  require_known_name("time_integrator.name", p.time.name, known_time_integrators());
   require_known_name("walls.name", p.walls.name, known_wall_models());
 }
 

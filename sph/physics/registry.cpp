@@ -61,7 +61,7 @@ Viscosity make_viscosity(const ViscosityChoice& c, double h_m, double d0_m, doub
 }
 
 TimeIntegrator make_time_integrator(const std::string& name) {
-  require_known_name("time.name", name, known_time_integrators());
+  require_known_name("time_integrator.name", name, known_time_integrators());
   if (name == PredictorCorrector::kName) return PredictorCorrector{};
   return Symplectic{};
 }

@@ -155,7 +155,7 @@ TEST(PhysicsOptions, UnknownNamesAreErrorsListingTheKnownNames) {
   expect_rejected(p, "density.name", "continuity, shepard_filter, delta_sph");
   p = {};
   p.time.name = "euler";
-  expect_rejected(p, "time.name", "predictor_corrector, symplectic");
+  expect_rejected(p, "time_integrator.name", "predictor_corrector, symplectic");
   p = {};
   p.walls.name = "ghost";
   expect_rejected(p, "walls.name", "repulsive_walls, dynamic_boundary");
