@@ -12,6 +12,8 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace coflume::app {
 
@@ -42,6 +44,7 @@ void register_run_command(CLI::App& app) {
     std::string scene;
     std::string out;
     std::string resume;
+    std::vector<std::string> monitors;  // --monitor KEY=VALUE
     run::RunOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -62,6 +65,11 @@ void register_run_command(CLI::App& app) {
                   "stop with a checkpoint after this many steps (0: run to the end)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", args->options.quiet, "no progress output");
+  CLI::Option* monitor = cmd->add_option(
+      "--monitor", args->monitors,
+      "with --resume: set a physics.monitors key over the scene copy's, e.g. density_ratio_max=1.5 "
+      "(repeatable; for a run a monitor stopped; later resumes keep it)");
+  monitor->needs(resume);
   cmd->callback([args] {
     const bool resuming = !args->resume.empty();
     if (!resuming && (args->scene.empty() || args->out.empty())) {
@@ -70,6 +78,16 @@ void register_run_command(CLI::App& app) {
       return;
     }
     args->options.out_dir = resuming ? args->resume : args->out;
+    args->options.monitor_overrides.clear();
+    for (const std::string& m : args->monitors) {
+      const std::size_t eq = m.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == m.size()) {
+        std::cerr << "flume run: --monitor '" << m << "': expected KEY=VALUE, e.g. density_ratio_max=1.5\n";
+        set_exit_code(2);
+        return;
+      }
+      args->options.monitor_overrides.emplace_back(m.substr(0, eq), m.substr(eq + 1));
+    }
     const std::string label = resuming ? args->resume : args->scene;
     try {
       if (resuming) {

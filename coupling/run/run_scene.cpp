@@ -21,6 +21,7 @@
 #include <ctime>
 #include <fstream>
 #include <iterator>
+#include <map>
 
 namespace coflume::run {
 
@@ -303,12 +304,22 @@ RunResult resume_run(const RunOptions& options) {
                                       (dir / "scene.yaml").string()));
   // The copy is the scene the run started with; relative paths in it (an FMU) resolve against the
   // folder of the original scene file, as they did then.
-  const scene::Scene scene = scene::load_scene_text(text, meta.at("scene_source_file").get<std::string>());
+  // Monitor overrides of earlier resumes hold unless this one sets the key again.
+  std::map<std::string, std::string> monitors;
+  if (manifest.contains("resumed"))
+    for (const json& r : manifest["resumed"])
+      if (r.contains("monitors"))
+        for (const auto& [k, v] : r["monitors"].items()) monitors[k] = v.get<std::string>();
+  for (const auto& [k, v] : options.monitor_overrides) monitors[k] = v;
+  const scene::Scene scene = scene::load_scene_text_with_monitors(
+      text, meta.at("scene_source_file").get<std::string>(), {monitors.begin(), monitors.end()});
   std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads);
 
   manifest["status"] = "running";
   for (const char* stale : {"signal", "stopped_at_s", "error", "failed_at_s", "last_good"}) manifest.erase(stale);
-  manifest["resumed"].push_back({{"from_s", meta.at("time_s")}, {"steps", meta.at("steps")}, {"utc", utc_now()}});
+  json entry{{"from_s", meta.at("time_s")}, {"steps", meta.at("steps")}, {"utc", utc_now()}};
+  if (!monitors.empty()) entry["monitors"] = monitors;
+  manifest["resumed"].push_back(entry);
   CoupledRun run(scene, options, std::move(fluid), std::move(manifest), &checkpoint);
   return run.advance();
 }

@@ -22,6 +22,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 namespace coflume::run {
 
@@ -32,6 +34,10 @@ struct RunOptions {
   bool quiet = false;                  // no progress output
   std::int64_t stop_after_steps = 0;   // > 0: stop with a checkpoint after this many steps of this
                                        // invocation (a run chopped to fit a batch job's time limit)
+  // Resume only: physics.monitors keys set over the scene copy's (`--monitor KEY=VALUE`), for a run
+  // stopped by a monitor to go on from its last checkpoint with a wider bound. They are recorded in
+  // the manifest's `resumed` entry and kept by later resumes unless set again.
+  std::vector<std::pair<std::string, std::string>> monitor_overrides{};
 };
 
 enum class RunStatus { completed, stopped, interrupted };

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace coflume::scene {
@@ -82,6 +83,14 @@ struct Scene {
 // Loads and validates a scene; throws SceneError (file, line, key, expectation) on any problem.
 Scene load_scene(const std::string& path);
 Scene load_scene_text(const std::string& yaml_text, const std::string& file_label);
+
+// The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override (VALUE read as
+// a YAML scalar: 1.5, 10, false), for `flume run --resume DIR --monitor KEY=VALUE`. The text itself
+// is loaded and validated first; an override that is not a monitor key or is out of its bounds is a
+// SceneError with file "--monitor" naming the key and what was expected. The monitors only check
+// the state, so the run's results do not depend on them (until one trips).
+Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
+                                    const std::vector<std::pair<std::string, std::string>>& overrides);
 
 // Builds the SPH initial state for the scene; geometry problems become SceneErrors that name the
 // offending wall or fill.

@@ -167,6 +167,27 @@ Scene load_scene_text(const std::string& yaml_text, const std::string& file_labe
   return assemble(std::move(in), file_label, root);
 }
 
+Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
+                                    const std::vector<std::pair<std::string, std::string>>& overrides) {
+  Scene scene = load_scene_text(yaml_text, file_label);  // the text's own errors, with its lines
+  if (overrides.empty()) return scene;
+  YAML::Node root = YAML::Load(yaml_text);
+  for (const auto& [key, value] : overrides) {
+    if (key.empty() || key.find('.') != std::string::npos)
+      throw SceneError("--monitor", 0, "physics.monitors." + key,
+                       "a key of physics.monitors (docs/scene_format.md), as KEY=VALUE");
+    root["physics"]["monitors"][key] = YAML::Load(value);
+  }
+  YAML::Emitter out;
+  out << root;
+  try {
+    return load_scene_text(out.c_str(), file_label);
+  } catch (const SceneError& e) {
+    // The text loaded above, so what fails now is an override; the edited text's lines mean nothing.
+    throw SceneError("--monitor", 0, e.key(), e.expected());
+  }
+}
+
 Scene load_scene(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw SceneError(path, 0, "", "cannot open the scene file for reading");

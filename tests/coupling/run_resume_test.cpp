@@ -4,12 +4,14 @@
 // field of every particle snapshot; with 1 thread straight and 2 threads resumed. After a SIGKILL
 // during writes, the last checkpoint and every output file are readable and complete. A bad
 // checkpoint, a completed run or a changed scene copy is refused before anything is touched.
+// A run a monitor stopped resumes with a wider bound (--monitor) and matches the straight run.
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/checkpoint.hpp"
 #include "coupling/run/run_scene.hpp"
 #include "coupling/scene/scene.hpp"
 
 #include <H5Cpp.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <fcntl.h>
@@ -302,6 +304,73 @@ TEST(RunResume, SigkillDuringWritesLeavesReadableOutputsAndTheResumeMatchesAStra
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 0) << read_bytes(root / "resume.log");
   EXPECT_GE(kills, 2) << "the run ended before it could be killed twice; make it longer";
+  expect_identical_outputs(root / "straight", out);
+}
+
+
+// A run a monitor stopped goes on from its last checkpoint with a wider bound (`--monitor
+// KEY=VALUE`): the monitors only check, so the result is the straight run's, bit for bit. A bad
+// override (not a monitor key, out of bounds, not KEY=VALUE) is refused with the folder untouched.
+int flume_exit_code(const std::vector<std::string>& args, const fs::path& log) {
+  const int status = wait_for(start_flume(args, log));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(RunResume, RunStoppedByAMonitorResumesWithAWiderBoundAndMatchesAStraightRun) {
+  const fs::path root = fresh_dir("monitor");
+  // Diagnostics every step, so the straight run's peak density is the one the monitor checks.
+  const fs::path scene_file = paddle_flume_scene(root, 0.3, 0.04);
+  std::string every_step = std::regex_replace(read_bytes(scene_file), std::regex("probe_interval_s: [0-9.]+"),
+                                              "probe_interval_s: 0");
+  std::ofstream(scene_file) << every_step;
+  const scene::Scene scene = scene::load_scene(scene_file.string());
+  ASSERT_EQ(run_scene(scene, {.out_dir = root / "straight", .threads = 1, .quiet = true}).status, RunStatus::completed);
+  // A density bound the straight run crosses only after its first checkpoint (t = 0.04 s).
+  const io::TimeSeries d = io::read_csv_time_series(root / "straight/diagnostics.csv");
+  const std::vector<double>& rho_max = d.column("rho_max_kg_m3");
+  double early = 0.0, peak = 0.0;
+  for (std::size_t i = 0; i < d.t_s.size(); ++i) {
+    const double r = rho_max[i];
+    peak = std::max(peak, r);
+    if (d.t_s[i] <= 0.05) early = std::max(early, r);
+  }
+  ASSERT_GT(peak - early, 0.2) << "the tiny flume's peak density no longer rises after its first checkpoint";
+  const double bound = 0.5 * (early + peak) / scene.physics.eos.rho0_kg_m3;
+  std::string text = read_bytes(scene_file);
+  text = std::regex_replace(text, std::regex("\nphysics:\n"),
+                            fmt::format("\nphysics:\n  monitors: {{density_ratio_max: {:.6f}}}\n", bound));
+  std::ofstream(root / "tight.yaml") << text;
+
+  const fs::path out = root / "tight";
+  EXPECT_EQ(flume_exit_code({"run", (root / "tight.yaml").string(), "--out", out.string(), "--threads", "1", "--quiet"},
+                            root / "tight.log"), 1);
+  ASSERT_EQ(manifest_of(out)["status"], "failed") << read_bytes(root / "tight.log");
+  EXPECT_NE(read_bytes(root / "tight.log").find("monitor 'density' tripped"), std::string::npos);
+
+  const std::string manifest_before = read_bytes(out / "manifest.json");
+  const std::string probes_before = read_bytes(out / "probes.csv");
+  for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
+           {"no_such_monitor=1", "physics.monitors.no_such_monitor"},
+           {"density_ratio_max=0.5", "physics.monitors.density_ratio_max"},
+           {"density_ratio_max", "expected KEY=VALUE"}}) {
+    EXPECT_EQ(flume_exit_code({"run", "--resume", out.string(), "--monitor", bad, "--quiet"}, root / "bad.log"), 2) << bad;
+    EXPECT_NE(read_bytes(root / "bad.log").find(message), std::string::npos) << bad << ": " << read_bytes(root / "bad.log");
+    EXPECT_EQ(read_bytes(out / "manifest.json"), manifest_before) << bad;
+    EXPECT_EQ(read_bytes(out / "probes.csv"), probes_before) << bad;
+  }
+
+  // Resumed with the wider bound and stopped again before the step that tripped (165); the second
+  // resume, without --monitor, keeps the bound and passes that step.
+  EXPECT_EQ(flume_exit_code({"run", "--resume", out.string(), "--monitor", "density_ratio_max=1.25", "--threads", "1",
+                             "--stop-after-steps", "40", "--quiet"}, root / "resume.log"), 0) << read_bytes(root / "resume.log");
+  ASSERT_EQ(manifest_of(out)["status"], "stopped");
+  EXPECT_LT(manifest_of(out)["steps"].get<int>(), 165);
+  EXPECT_EQ(flume_exit_code({"run", "--resume", out.string(), "--threads", "1", "--quiet"}, root / "resume.log"), 0)
+      << read_bytes(root / "resume.log");
+  const json m = manifest_of(out);
+  EXPECT_EQ(m["status"], "completed");
+  ASSERT_EQ(m["resumed"].size(), 2u);
+  for (const json& r : m["resumed"]) EXPECT_EQ(r["monitors"]["density_ratio_max"], "1.25");
   expect_identical_outputs(root / "straight", out);
 }
 
