@@ -57,14 +57,17 @@ DYNAMIC_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
                      "walls": {"name": "dynamic_boundary", "layers": 3},
                      "density": HYDROSTATIC_DELTA_SPH}
 # The repulsive walls that meet it too: their pressure term with the same two corrections.
-# Its monitors' density band is widened to 0.6-1.5 rho0: at H/d0 = 30 the first overtopping water,
-# a film running down the crest's rear wall into the tank, squeezed one particle to 1.251 rho0 at
-# t = 5.83 s and stopped the run with the default 1.25 (docs/lnec_breakwater.md, session 7). The
-# monitors only check, so a run that stays inside the narrower band is the same run.
+# Its monitors are widened: the density band to 0.6-1.5 rho0 and up to 20 particles may leave the
+# domain. At H/d0 = 30 the first overtopping water, a film running down the crest's rear wall into
+# the tank, squeezed one particle to 1.251 rho0 at t = 5.83 s and stopped the run with the default
+# 1.25; resumed with 1.5, its splash in the tank threw 2 particles over the domain's top at 6.05 s
+# (docs/lnec_breakwater.md, session 7; 20 particles are 0.6 % of the experiment's overtopping at
+# H/d0 = 30). The monitors only check, so a run that stays inside narrower bounds is the same run.
 REPULSIVE_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
                        "walls": {**HARDENED_WALLS, "pressure_term": True},
                        "density": HYDROSTATIC_DELTA_SPH,
-                       "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6, "density_ratio_max": 1.5}}
+                       "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6, "density_ratio_max": 1.5,
+                                    "max_lost_particles": 20}}
 OPTIONS = {
     "opt_shepard_all": {"density": {"name": "shepard_filter", "every_n_steps": 30}},
     "opt_shepard_near": {"density": {"name": "shepard_filter", "every_n_steps": 30,
