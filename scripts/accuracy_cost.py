@@ -95,7 +95,10 @@ OPTIONS = {
 # `--base`: the physics of the resolution points. With a base other than the seed's, the options are
 # the issue's sweep (density filter, kernel, viscosity, time integrator), each changing one section of
 # the base (merge_physics), and the historic OPTIONS above (variations of the seed physics) are not listed.
-BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED}
+BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED,
+         # The cubic spline in place of the seed's quadratic kernel: the best option at H/d0 = 10 (session 7).
+         "repulsive_corrected_cubic": {**REPULSIVE_CORRECTED,
+                                       "kernel": {**SEED_KERNEL_CORRECTED, "name": "cubic_spline"}}}
 SWEEP_OPTIONS = {
     "opt_continuity": {"density": {"name": "continuity"}},
     "opt_shepard_all": OPTIONS["opt_shepard_all"],
@@ -466,6 +469,10 @@ def write_doc(path, results, finest, figs, study):
     desc = json.dumps(BASES.get(base, {})) if base != "seed" else "the seed study's (lnec_scene.py defaults)"
     L.append(f"**Physics** of the resolution points (`--base {base}`): {desc}; each option changes one section "
              "of it (point.json in each point's folder holds the physics it ran).\n")
+    if base != "seed":
+        L.append("The seed physics' own study (`--base seed`: the seed's repulsive walls without corrections, "
+                 "which leak particles through the breakwater face at H/d0 = 10 and overtop 70-95 % too little) "
+                 "and the single option runs of earlier sessions are in docs/lnec_breakwater.md.\n")
     L.append("**Errors.** `err Wn`: cumulative overtopping after wave n against the experiment (Table 2 of the "
              "study; waves separated as in `scripts/lnec_analyse.py`). `dH fine`: mean |relative difference| of the "
              "mean zero-up-crossing wave height at G1-G3 from the finest completed full run "
