@@ -351,7 +351,7 @@ def fmt_time(s):
     return f"{s / 3600:.1f} h"
 
 
-def plots(results, img_dir):
+def plots(results, img_dir, prefix="lnec"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -375,7 +375,7 @@ def plots(results, img_dir):
     ax.plot(SEED_WALL_H * 3600, 7.8, "k*", ms=10, label="seed study, H/d0 = 60 (204 h, one i7 930 core)")
     ax.set_xscale("log"); ax.set_xlabel("wall time [s] (this machine; the seed point on its own)"); ax.set_ylabel("|cumulative overtopping error after W6| [%]")
     ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
-    fig.tight_layout(); p = os.path.join(img_dir, "lnec_pareto.png"); fig.savefig(p, dpi=110); plt.close(fig); out["pareto"] = p
+    fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_pareto.png"); fig.savefig(p, dpi=110); plt.close(fig); out["pareto"] = p
     # Cost vs resolution.
     res = [r for r in results if r["kind"] == "resolution" and r.get("full_wall_time_s")]
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -393,7 +393,7 @@ def plots(results, img_dir):
         ax.plot(np.exp(xx), np.exp(c + pexp * xx), "k--", lw=0.8, label=f"fit: wall ~ (H/d0)^{pexp:.2f}")
     ax.set_xscale("log"); ax.set_yscale("log"); ax.set_xlabel("H/d0"); ax.set_ylabel("wall time for 12 s [s]")
     ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
-    fig.tight_layout(); p = os.path.join(img_dir, "lnec_cost_vs_resolution.png"); fig.savefig(p, dpi=110); plt.close(fig)
+    fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_cost_vs_resolution.png"); fig.savefig(p, dpi=110); plt.close(fig)
     out["cost"] = p; out["fit"] = fit
     # Options.
     opts = [r for r in results if r["kind"] == "option" or (r["kind"] == "resolution" and "overtopping" in r
@@ -414,7 +414,7 @@ def plots(results, img_dir):
         axs[1].set_ylabel("wall time for 12 s [s] (grey: extrapolated)")
         for a in axs:
             a.tick_params(axis="x", rotation=60, labelsize=7); a.grid(alpha=0.3, axis="y")
-        fig.tight_layout(); p = os.path.join(img_dir, "lnec_options.png"); fig.savefig(p, dpi=110); plt.close(fig)
+        fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_options.png"); fig.savefig(p, dpi=110); plt.close(fig)
         out["options"] = p
     return out
 
@@ -447,7 +447,9 @@ def collect(args):
             row += [r["overtopping"][k]["error_vs_experiment"] if "overtopping" in r else "" for k in range(6)]
             row += [r.get("height_error_vs_finest", ""), r.get("height_error_vs_theory", "")]
             w.writerow(row)
-    figs = plots(results, os.path.join(REPO, "docs", "img")) if args.doc else {}
+    # The seed base keeps the historic image names; another base gets its own.
+    prefix = "lnec" if args.base == "seed" else f"lnec_{args.base}"
+    figs = plots(results, os.path.join(REPO, "docs", "img"), prefix) if args.doc else {}
     if args.doc:
         write_doc(args.doc, results, finest, figs, study)
     for r in results:
@@ -490,6 +492,8 @@ def write_doc(path, results, finest, figs, study):
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         if r["status"] == "not started":
+            if r["kind"] == "option":
+                continue  # options not run are left out; the resolution points not run are listed
             L.append(f"| {r['name']} | {r['h_over_d0']} | not run | - | - | - | - | - | - | - | - | - | - | - | - | - |")
             continue
         errs = [f"{100 * r['overtopping'][k]['error_vs_experiment']:+.0f}%" if "overtopping" in r else "-" for k in range(6)]
@@ -517,10 +521,10 @@ def write_doc(path, results, finest, figs, study):
     if fit:
         L.append(f"**Cost against resolution:** wall ~ (H/d0)^{fit['exponent']:.2f} over {fit['points']} points "
                  "(measured and extrapolated together; N ~ (H/d0)^2 particles times steps ~ H/d0 gives 3 in theory).\n")
-    L.append("![Pareto](img/lnec_pareto.png)\n")
-    L.append("![cost](img/lnec_cost_vs_resolution.png)\n")
+    L.append(f"![Pareto](img/{os.path.basename(figs['pareto'])})\n")
+    L.append(f"![cost](img/{os.path.basename(figs['cost'])})\n")
     if "options" in figs:
-        L.append("![options](img/lnec_options.png)\n")
+        L.append(f"![options](img/{os.path.basename(figs['options'])})\n")
     ok = [r for r in results if "overtopping" in r and all(abs(r["overtopping"][k]["error_vs_experiment"]) <= 0.15
                                                            for k in range(1, 6))]
     if ok:
