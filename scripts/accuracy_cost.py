@@ -18,7 +18,7 @@ labelled so), and at `--options-h` the options: opt_shepard_all, opt_shepard_nea
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_hardened_walls,
 opt_wendland_h16, opt_quadratic_h13, opt_wendland_h16_hardened, opt_kgc_hardened,
 opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the baseline is res_H<options-h>).
-With `--base repulsive_corrected` (or dynamic_corrected) the resolution points run that physics instead
+With `--base repulsive_corrected` (or repulsive_corrected_cubic, dynamic_corrected) the resolution points run that physics instead
 of the seed's, and the options are the sweep opt_continuity, opt_shepard_all, opt_shepard_near,
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, each one section changed from
 the base; use one study folder per base.
@@ -92,13 +92,6 @@ OPTIONS = {
     "opt_dynamic_corrected_rho06": {**DYNAMIC_CORRECTED,
                                     "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6}},
 }
-# `--base`: the physics of the resolution points. With a base other than the seed's, the options are
-# the sweep (density filter, kernel, viscosity, time integrator), each changing one section of
-# the base (merge_physics), and the historic OPTIONS above (variations of the seed physics) are not listed.
-BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED,
-         # The cubic spline in place of the seed's quadratic kernel: the best option at H/d0 = 10 (session 7).
-         "repulsive_corrected_cubic": {**REPULSIVE_CORRECTED,
-                                       "kernel": {**SEED_KERNEL_CORRECTED, "name": "cubic_spline"}}}
 SWEEP_OPTIONS = {
     "opt_continuity": {"density": {"name": "continuity"}},
     "opt_shepard_all": OPTIONS["opt_shepard_all"],
@@ -126,10 +119,21 @@ def merge_physics(base, option):
     return out
 
 
+# `--base`: the physics of the resolution points. With a base other than the seed's, the options are
+# the sweep (density filter, kernel, viscosity, time integrator), each changing one section of
+# the base (merge_physics), and the historic OPTIONS above (variations of the seed physics) are not listed.
+BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED,
+         # The cubic spline in place of the seed's quadratic kernel, i.e. opt_cubic on the
+         # repulsive_corrected base: the best option at H/d0 = 10 (session 7).
+         "repulsive_corrected_cubic": merge_physics(REPULSIVE_CORRECTED, SWEEP_OPTIONS["opt_cubic"])}
+
+
 def options_for(base_name):
     if base_name == "seed":
         return OPTIONS
     return {n: merge_physics(BASES[base_name], o) for n, o in SWEEP_OPTIONS.items()}
+
+
 PROGRESS_RE = re.compile(r"t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s .*steps (\d+) .* wall (\S+)")
 
 

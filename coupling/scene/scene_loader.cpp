@@ -172,12 +172,8 @@ Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::str
   Scene scene = load_scene_text(yaml_text, file_label);  // the text's own errors, with its lines
   if (overrides.empty()) return scene;
   YAML::Node root = YAML::Load(yaml_text);
-  for (const auto& [key, value] : overrides) {
-    if (key.empty() || key.find('.') != std::string::npos)
-      throw SceneError("--monitor", 0, "physics.monitors." + key,
-                       "a key of physics.monitors (docs/scene_format.md), as KEY=VALUE");
-    root["physics"]["monitors"][key] = YAML::Load(value);
-  }
+  // A key that is not a monitor's is refused by the load below as an unknown key.
+  for (const auto& [key, value] : overrides) root["physics"]["monitors"][key] = YAML::Load(value);
   YAML::Emitter out;
   out << root;
   try {
