@@ -331,6 +331,10 @@ def height_errors(study, results):
     th = lnec_scene.WAVE_HEIGHT_M
     for r in results:
         if "wave_heights" not in r:
+            # A stored entry that kept only its height errors: the one against the finest run holds
+            # only while that run is still the finest.
+            if finest is None or r.get("finest") != finest["name"]:
+                r["height_error_vs_finest"] = float("nan")
             continue
         e_th, e_fine = [], []
         for g in ("G1", "G2", "G3"):
@@ -423,7 +427,7 @@ def plots(results, img_dir, prefix="lnec"):
     return out
 
 
-def machine_line():
+def machine_line(load=True):
     cpu = "unknown CPU"
     try:
         with open("/proc/cpuinfo") as f:
@@ -432,14 +436,74 @@ def machine_line():
                     cpu = line.split(":", 1)[1].strip(); break
     except OSError:
         pass
-    return f"{cpu}, {os.cpu_count()} cores (load average {os.getloadavg()[0]:.1f} at collection)"
+    line = f"{cpu}, {os.cpu_count()} cores"
+    return line + f" (load average {os.getloadavg()[0]:.1f} at collection)" if load else line
+
+
+# The result store: every point's collected result, kept beside the generated page so that points run
+# in different sessions, on different machines or as a cluster's array tasks add up to one table. A
+# point the study folder does not hold (not started there) is taken from the store when the store's
+# entry ran the same physics, d0 and end time; so is a completed stored point whose rerun in the study
+# has not finished. The study folder's result wins otherwise.
+STORE_KEYS = ("base", "physics", "d0_m", "end_time_s", "partial")
+
+
+def store_path(args):
+    if args.store:
+        return None if args.store == "none" else os.path.abspath(args.store)
+    if not args.doc:
+        return None
+    return os.path.join(os.path.dirname(os.path.abspath(args.doc)), f"accuracy_cost_{args.base}_results.json")
+
+
+def load_store(path):
+    if not path or not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        data = json.load(f)
+    return {r["name"]: r for r in data.get("points", [])}
+
+
+def same_point(a, b):
+    return all(json.dumps(a.get(k), sort_keys=True) == json.dumps(b.get(k), sort_keys=True) for k in STORE_KEYS)
+
+
+def merge_with_store(results, stored):
+    out = []
+    for r in results:
+        s = stored.get(r["name"])
+        use = s is not None and same_point(r, s) and (
+            r["status"] == "not started" or (s.get("status") == "completed" and r["status"] != "completed"))
+        out.append({**s, "from_store": True} if use else r)
+    return out
+
+
+def save_store(path, results, stored, study):
+    today = time.strftime("%Y-%m-%d")
+    keep = dict(stored)
+    for r in results:
+        if r["status"] == "not started":
+            continue
+        if r.get("from_store"):
+            keep[r["name"]] = {k: v for k, v in r.items() if k != "from_store"}
+        else:
+            keep[r["name"]] = {**r, "collected": today, "study": study, "machine": machine_line(load=False)}
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump({"about": "scripts/accuracy_cost.py collect: one entry per point, the last collected result",
+                   "points": sorted(keep.values(), key=lambda r: r["name"])}, f, indent=1, default=float)
+    os.replace(tmp, path)
 
 
 def collect(args):
     study = os.path.abspath(args.study)
     pts = points(args)
-    results = [collect_point(study, p) for p in pts]
+    store = store_path(args)
+    stored = load_store(store)
+    results = merge_with_store([collect_point(study, p) for p in pts], stored)
     finest = height_errors(study, results)
+    if store:
+        save_store(store, results, stored, study)
     with open(os.path.join(study, "results.json"), "w") as f:
         json.dump(results, f, indent=1, default=float)
     cols = ["name", "h_over_d0", "status", "particles", "steps", "mean_dt_s", "wall_time_s", "full_wall_time_s",
@@ -453,21 +517,42 @@ def collect(args):
             w.writerow(row)
     # The seed base keeps the historic image names; another base gets its own.
     prefix = "lnec" if args.base == "seed" else f"lnec_{args.base}"
-    figs = plots(results, os.path.join(REPO, "docs", "img"), prefix) if args.doc else {}
+    # The figures go to img/ beside the page, as the page links them.
+    figs = plots(results, os.path.join(os.path.dirname(os.path.abspath(args.doc)), "img"), prefix) if args.doc else {}
     if args.doc:
-        write_doc(args.doc, results, finest, figs, study)
+        write_doc(args.doc, results, finest, figs, study, store)
     for r in results:
         e6 = f"{100 * r['overtopping'][5]['error_vs_experiment']:+.1f}%" if "overtopping" in r else "-"
         print(f"{r['name']:18s} {r['status']:12s} N={r.get('particles', '-')!s:7s} wall {fmt_time(r.get('wall_time_s'))}"
               f" full {fmt_time(r.get('full_wall_time_s'))}{' (extrap.)' if r['extrapolated'] else ''}  W6 {e6}")
 
 
-def write_doc(path, results, finest, figs, study):
+def within_target(r):
+    return "overtopping" in r and all(abs(r["overtopping"][k]["error_vs_experiment"]) <= 0.15 for k in range(1, 6))
+
+
+def other_bases_cheapest(store, base):
+    """(base, cheapest completed point within 15 % or None) for every other base's store beside this one."""
+    if not store:
+        return []
+    out = []
+    for b in sorted(BASES):
+        path = os.path.join(os.path.dirname(store), f"accuracy_cost_{b}_results.json")
+        if b == base or not os.path.exists(path):
+            continue
+        ok = [r for r in load_store(path).values() if r.get("status") == "completed" and within_target(r)]
+        out.append((b, min(ok, key=lambda r: r["wall_time_s"]) if ok else None))
+    return out
+
+
+def write_doc(path, results, finest, figs, study, store=None):
     L = []
     L.append("# What accuracy costs: the LNEC breakwater at several resolutions and physics options\n")
     L.append("Generated by `scripts/accuracy_cost.py collect --study STUDY --doc docs/accuracy_cost.md` from the runs "
-             "in the study folder; the case is `cases/lnec_breakwater` (docs/lnec_breakwater.md). Re-run the command "
-             "after more points finish and this page is rewritten.\n")
+             f"in the study folder and the result store `{os.path.basename(store) if store else '(none)'}` beside this "
+             "page (points run in earlier sessions or elsewhere; marked `stored` with the date they were collected); "
+             "the case is `cases/lnec_breakwater` (docs/lnec_breakwater.md). Re-run the command after more points "
+             "finish and this page and the store are rewritten.\n")
     L.append(f"**Machine:** {machine_line()}. Each point ran as its own `flume run` process on "
              f"{'/'.join(sorted({str(r['threads']) for r in results if r.get('threads')})) or '-'} thread(s); points "
              "that ran side by side share the machine's memory bandwidth, so wall times carry that noise.\n")
@@ -513,6 +598,8 @@ def write_doc(path, results, finest, figs, study):
         status = r["status"] if r["status"] != "running" else "unfinished"
         if r["partial"]:
             status += " (partial by design)"
+        if r.get("from_store"):
+            status += f" (stored, collected {r.get('collected', '?')})"
         if r.get("simulated_time_s") is not None and r["status"] != "completed":
             status += f", t = {r['simulated_time_s']:.3g} s"
         if "overtopping_so_far" in r and np.isfinite(r["volume_so_far_m3_per_m"]):
@@ -529,8 +616,7 @@ def write_doc(path, results, finest, figs, study):
     L.append(f"![cost](img/{os.path.basename(figs['cost'])})\n")
     if "options" in figs:
         L.append(f"![options](img/{os.path.basename(figs['options'])})\n")
-    ok = [r for r in results if "overtopping" in r and all(abs(r["overtopping"][k]["error_vs_experiment"]) <= 0.15
-                                                           for k in range(1, 6))]
+    ok = [r for r in results if within_target(r)]
     if ok:
         best = min(ok, key=lambda r: r["wall_time_s"])
         L.append(f"**Cheapest configuration within 15 % (W2-W6 cumulative):** {best['name']}, "
@@ -538,6 +624,18 @@ def write_doc(path, results, finest, figs, study):
                  "study's 204 h (different CPU and thread count).\n")
     else:
         L.append("**No point run so far stays within 15 % on W2-W6**; see the table for the measured errors.\n")
+    others = other_bases_cheapest(store, base)
+    if others:
+        L.append("**The other bases' stores beside this page** (their own pages: `collect --base B --doc PAGE`), the "
+                 "cheapest point within 15 % of each:\n")
+        for b, r in others:
+            L.append(f"- `--base {b}`: " + (f"{r['name']} ({r['particles']} particles), {fmt_time(r['wall_time_s'])} "
+                                            f"on {r.get('threads', '?')} thread(s), W2-W6 "
+                                            + " / ".join(f"{100 * r['overtopping'][k]['error_vs_experiment']:+.1f}"
+                                                         for k in range(1, 6))
+                                            + f" %, a speed-up of {SEED_WALL_H * 3600 / r['wall_time_s']:.0f}x"
+                                            if r else "no point within 15 %"))
+        L.append("")
     L.append(f"Study folder at collection: `{study}`; `commands.txt` and `slurm_array.sh` there hold the same command "
              "per point.\n")
     with open(path, "w") as f:
@@ -562,6 +660,8 @@ def main():
     ap.add_argument("--flume", default=os.path.join(REPO, "build", "flume"))
     ap.add_argument("--slurm-time", default="48:00:00")
     ap.add_argument("--doc", help="write this Markdown page (collect)")
+    ap.add_argument("--store", help="result store read and updated by collect (default with --doc: "
+                                    "accuracy_cost_<base>_results.json beside the page; 'none': no store)")
     a = ap.parse_args()
     {"plan": plan, "run": run, "collect": collect}[a.action](a)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Self-test of scripts/accuracy_cost.py's study plan: every point of every base writes a scene that
 `flume check` accepts, the options change only the section they name, and the merge keeps a kernel's
-gradient correction while a density model replaces the base's (run: /usr/bin/python3
+gradient correction while a density model replaces the base's, and the result store's merge rules (run: /usr/bin/python3
 scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
 import argparse
 import json
@@ -39,6 +39,40 @@ def merge_rules():
         check(changed == list(ac.SWEEP_OPTIONS[name]), f"{name} changes only {list(ac.SWEEP_OPTIONS[name])}: {changed}")
 
 
+def store_rules():
+    """The result store: a point the study does not hold comes from the store only when the stored entry
+    ran the same physics, d0 and end time; a completed stored point outlives an unfinished rerun; a
+    study result otherwise wins; saving keeps the entries the study did not touch."""
+    args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1)
+    pts = {p["name"]: p for p in ac.points(args)}
+    done = {**pts["res_H10"], "status": "completed", "wall_time_s": 200.0}
+    other = {**pts["res_H15"], "status": "completed", "physics": ac.BASES["dynamic_corrected"]}
+    h20 = {**pts["res_H20"], "status": "completed", "wall_time_s": 1500.0}
+    h30 = {**pts["res_H30"], "status": "completed", "wall_time_s": 5000.0}
+    stored = {"res_H10": done, "res_H15": other, "res_H20": h20, "res_H30": h30}
+    study = [{**pts["res_H10"], "status": "not started"}, {**pts["res_H15"], "status": "not started"},
+             {**pts["res_H20"], "status": "running", "wall_time_s": 10.0},
+             {**pts["res_H30"], "status": "completed", "wall_time_s": 4000.0}]
+    merged = {r["name"]: r for r in ac.merge_with_store(study, stored)}
+    check(merged["res_H10"].get("from_store") and merged["res_H10"]["wall_time_s"] == 200.0,
+          "a point absent from the study comes from the store")
+    check(merged["res_H15"]["status"] == "not started", "a stored point with other physics is not used")
+    check(merged["res_H20"].get("from_store") and merged["res_H20"]["status"] == "completed",
+          "a completed stored point outlives an unfinished rerun")
+    check(not merged["res_H30"].get("from_store") and merged["res_H30"]["wall_time_s"] == 4000.0,
+          "a completed study point replaces the stored one")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "store.json")
+        ac.save_store(path, list(merged.values()), stored, "/study")
+        again = ac.load_store(path)
+        check(set(again) == {"res_H10", "res_H15", "res_H20", "res_H30"}, f"the store keeps every entry: {sorted(again)}")
+        check(again["res_H30"]["wall_time_s"] == 4000.0 and again["res_H30"]["study"] == "/study",
+              "the store takes the study's new result with where it came from")
+        check(again["res_H15"]["physics"] == ac.BASES["dynamic_corrected"], "an untouched stored entry is kept as it was")
+        check(not any("from_store" in r for r in again.values()), "the store does not record the merge flag")
+        check(os.listdir(tmp) == ["store.json"], f"no temporary file left: {os.listdir(tmp)}")
+
+
 def planned_scenes_pass_check(flume):
     with tempfile.TemporaryDirectory() as tmp:
         for base in sorted(ac.BASES):
@@ -65,6 +99,7 @@ def main():
     ap.add_argument("flume")
     a = ap.parse_args()
     merge_rules()
+    store_rules()
     planned_scenes_pass_check(os.path.abspath(a.flume))
     if failures:
         print(f"{len(failures)} failure(s)")

@@ -65,6 +65,8 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
   for (std::uint32_t j = b; j < e; ++j) {
     const V dx = a.x - f.x[j], dz = a.z - f.z[j];
     const V r2 = dx * dx + dz * dz;
+    // A candidate outside every lane's support adds exact zeros (F = 0 below): skip its work.
+    if (!any_lane(r2 < support2)) continue;
     const double rho_b = f.rho[j], m = f.mass[j];
     // One division for 1/r and 1/rho_b: inv = 1/(r rho_b).
     const V r = max_of(sqrt_of(r2), min_r);
@@ -109,6 +111,7 @@ template <class K, class Visc, class V>
     const V dx = a.x - f.x[j], dz = a.z - f.z[j];
     const V r2 = dx * dx + dz * dz;
     const auto in = r2 < support2;
+    if (!any_lane(in)) continue;   // no lane reaches j: every term below would add exact zeros
     const double m = f.mass[j];
     // One division for 1/r, 1/(r^2 + eta^2) and 1/(rho_a + rho_b): inv = 1/(r s t).
     const V r = max_of(sqrt_of(r2), min_r);

@@ -82,6 +82,15 @@ inline Lanes abs_of(Lanes v) { return v < 0.0 ? -v : v; }
 inline double max_of(double a, double b) { return a > b ? a : b; }
 inline Lanes max_of(Lanes a, Lanes b) { return a > b ? a : b; }
 inline double select(bool c, double a, double b) { return c ? a : b; }
+// Whether any lane of a comparison is true (the block loops skip a candidate no lane reaches).
+inline bool any_lane(bool c) { return c; }
+inline bool any_lane(LaneMask c) {
+#if defined(__AVX__)
+  return __builtin_ia32_movmskpd256((Lanes)c) != 0;
+#else
+  return ((c[0] | c[1]) | (c[2] | c[3])) != 0;
+#endif
+}
 inline Lanes select(LaneMask c, Lanes a, Lanes b) { return c ? a : b; }
 
 // Eight doubles (one AVX-512 register), for the block loops where the CPU has AVX-512
@@ -98,6 +107,12 @@ inline Lanes8 sqrt_of(Lanes8 v) {
 inline Lanes8 abs_of(Lanes8 v) { return v < 0.0 ? -v : v; }
 inline Lanes8 max_of(Lanes8 a, Lanes8 b) { return a > b ? a : b; }
 inline Lanes8 select(LaneMask8 c, Lanes8 a, Lanes8 b) { return c ? a : b; }
+inline bool any_lane(LaneMask8 c) {
+  LaneMask lo, hi;
+  std::memcpy(&lo, &c, sizeof lo);
+  std::memcpy(&hi, reinterpret_cast<const char*>(&c) + sizeof lo, sizeof hi);
+  return any_lane(lo | hi);
+}
 
 }  // namespace coflume::sph
 

@@ -5,6 +5,7 @@
 
 #include "sph/core/band_cursor.hpp"
 #include "sph/core/fluid_state.hpp"
+#include "sph/core/lanes.hpp"
 #include "test_tank.hpp"
 
 #include <gtest/gtest.h>
@@ -147,6 +148,33 @@ TEST(BandCursor, WalkedBoundsEqualBisectionOnASortedColumn) {
         std::lower_bound(z.begin() + begin, z.begin() + end, hi) - z.begin());
     ASSERT_EQ(c.lo, first) << "trial " << trial;
     ASSERT_EQ(c.hi, std::max(first, last)) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace coflume::sph
+
+namespace coflume::sph {
+namespace {
+
+// The block loops skip a candidate when no lane of r2 < (2h)^2 is true (any_lane, sph/core/lanes.hpp):
+// any_lane must be true exactly when at least one lane is, for four and for eight lanes (the
+// eight-lane form folds its two halves; the AVX-512 path is built only where the CPU has it, so
+// its logic is checked here in the portable form).
+TEST(Lanes, AnyLaneIsTrueExactlyWhenSomeLaneIs) {
+  const Lanes zero4{0.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(any_lane(zero4 < 0.0));
+  for (int k = 0; k < 4; ++k) {
+    Lanes v = zero4;
+    v[k] = -1.0;
+    EXPECT_TRUE(any_lane(v < 0.0)) << "lane " << k << " of 4";
+  }
+  const Lanes8 zero8{};
+  EXPECT_FALSE(any_lane(zero8 < 0.0));
+  for (int k = 0; k < 8; ++k) {
+    Lanes8 v = zero8;
+    v[k] = -1.0;
+    EXPECT_TRUE(any_lane(v < 0.0)) << "lane " << k << " of 8";
   }
 }
 
