@@ -428,15 +428,20 @@ def plots(results, img_dir, prefix="lnec"):
 
 
 def machine_line(load=True):
-    cpu = "unknown CPU"
+    cpu, flags = "unknown CPU", ""
     try:
         with open("/proc/cpuinfo") as f:
             for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip(); break
+                if line.startswith("model name") and cpu == "unknown CPU":
+                    cpu = line.split(":", 1)[1].strip()
+                if line.startswith("flags"):
+                    flags = " " + line.split(":", 1)[1].strip() + " "
+                    break
     except OSError:
         pass
-    line = f"{cpu}, {os.cpu_count()} cores"
+    # The vector width matters as much as the name: "AMD EPYC" VMs came with and without AVX-512.
+    isa = "with AVX-512" if " avx512f" in flags else "AVX2 only" if " avx2" in flags else "no AVX2"
+    line = f"{cpu} {isa}, {os.cpu_count()} cores"
     return line + f" (load average {os.getloadavg()[0]:.1f} at collection)" if load else line
 
 
@@ -553,7 +558,16 @@ def write_doc(path, results, finest, figs, study, store=None):
              "page (points run in earlier sessions or elsewhere; marked `stored` with the date they were collected); "
              "the case is `cases/lnec_breakwater` (docs/lnec_breakwater.md). Re-run the command after more points "
              "finish and this page and the store are rewritten.\n")
-    L.append(f"**Machine:** {machine_line()}. Each point ran as its own `flume run` process on "
+    # Where each point ran: the stored points name their machine and date, the study's ran here.
+    where = {}
+    for r in results:
+        if r["status"] == "not started":
+            continue
+        key = (f"{r.get('machine', '?')}, collected {r.get('collected', '?')}" if r.get("from_store")
+               else f"{machine_line()}, this collection")
+        where[key] = where.get(key, 0) + 1
+    L.append("**Machines:** " + "; ".join(f"{k} ({n} point{'s' if n > 1 else ''})" for k, n in where.items())
+             + ". Each point ran as its own `flume run` process on "
              f"{'/'.join(sorted({str(r['threads']) for r in results if r.get('threads')})) or '-'} thread(s); points "
              "that ran side by side share the machine's memory bandwidth, so wall times carry that noise.\n")
     base = results[0].get("base", "seed")
@@ -637,7 +651,7 @@ def write_doc(path, results, finest, figs, study, store=None):
                                             if r else "no point within 15 %"))
         L.append("")
     L.append(f"Study folder at collection: `{study}`; `commands.txt` and `slurm_array.sh` there hold the same command "
-             "per point.\n")
+             "per point (a stored point names the folder it ran in, `study` in the store).\n")
     with open(path, "w") as f:
         f.write("\n".join(L))
 

@@ -68,14 +68,22 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
     // A candidate outside every lane's support adds exact zeros (F = 0 below): skip its work.
     if (!any_lane(r2 < support2)) continue;
     const double rho_b = f.rho[j], m = f.mass[j];
-    // One division for 1/r and 1/rho_b: inv = 1/(r rho_b).
+    // One division for 1/r and 1/rho_b: inv = 1/(r rho_b); with delta-SPH also for 1/(r^2 + eta^2):
+    // inv_s = 1/(r rho_b (r^2 + eta^2)).
     const V r = max_of(sqrt_of(r2), min_r);
-    const V inv = 1.0 / (r * rho_b);
+    V inv, inv_s{};
+    if constexpr (kDelta) {
+      const V s2 = r2 + delta.eta2_m2;
+      inv_s = 1.0 / (r * rho_b * s2);
+      inv = inv_s * s2;
+    } else {
+      inv = 1.0 / (r * rho_b);
+    }
     const V F = select(r2 < support2, kernel.grad_factor_at(r, inv * rho_b), V{});
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];
     const V mF = m * F;
     s.drho += mF * (dux * dx + duz * dz);
-    if constexpr (kDelta) s.drho += delta.rate(a.rho, splat_of<V>(rho_b), dz, splat_of<V>(m), r2, F);
+    if constexpr (kDelta) s.drho += delta.rate_with(a.rho, splat_of<V>(rho_b), dz, r2, F, m * (inv_s * r));
     if constexpr (kGradient || kCorrection) {
       // d_j u_i = sum_b V_b (u_b - u_a)_i (r_ab)_j F
       const V vF = -mF * (inv * r);

@@ -20,8 +20,13 @@ struct DeltaSph {
   // dz = z_a - z_b.
   template <class A, class D, class T>
   T rate(A rho_a, T rho_b, D dz, T m_b, T r2, T grad_factor) const {
-    return coefficient_m2_s * (-2.0) * (rho_b - rho_a - hydrostatic_gradient_kg_m4 * dz) * r2 *
-           grad_factor / (r2 + eta2_m2) * m_b / rho_b;
+    return rate_with(rho_a, rho_b, dz, r2, grad_factor, m_b / (rho_b * (r2 + eta2_m2)));
+  }
+  // The same with w = m_b / (rho_b (r^2 + eta^2)) given: the block loops get it from the division
+  // they make anyway (sph/core/block_sums.hpp), so the pair costs no division of its own.
+  template <class A, class D, class T>
+  T rate_with(A rho_a, T rho_b, D dz, T r2, T grad_factor, T w) const {
+    return coefficient_m2_s * (-2.0) * (rho_b - rho_a - hydrostatic_gradient_kg_m4 * dz) * r2 * grad_factor * w;
   }
 };
 

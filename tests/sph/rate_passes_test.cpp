@@ -41,6 +41,7 @@ BruteRates brute_force_rates(const FluidState& s) {
       if (!(r2 < support2)) continue;
       const double f = k.grad_factor(r2), du = ps.u[a] - ps.u[b], dw = ps.w[a] - ps.w[b];
       drho += ps.mass[b] * f * (du * dx + dw * dz);
+      if (s.model.delta_sph && b < nf) drho += s.model.delta_sph->rate(ps.rho[a], ps.rho[b], dz, ps.mass[b], r2, f);
       const double v = -ps.mass[b] / ps.rho[b] * f;   // V_b F, with (u_b - u_a) = -(du, dw)
       dudx += v * du * dx;
       dudz += v * du * dz;
@@ -75,11 +76,18 @@ BruteRates brute_force_rates(const FluidState& s) {
 
 // A still-water tank with dynamic boundaries, SPS viscosity, random velocities (so every term is
 // active) and particles jittered off the lattice (so the band cut meets every kind of offset).
-FluidState stirred_tank(LaneWidth lanes) {
+// With delta_sph, delta-SPH diffusion with its hydrostatic correction between fluid particles, and
+// densities stirred too (so the diffusion has something to act on).
+FluidState stirred_tank(LaneWidth lanes, bool delta_sph = false) {
   PhysicsConfig physics;
   physics.walls.name = "dynamic_boundary";
   physics.walls.layers = 3;
   physics.viscosity.name = "sps_viscosity";
+  if (delta_sph) {
+    physics.density.name = "delta_sph";
+    physics.density.delta = 0.1;
+    physics.density.hydrostatic_correction = true;
+  }
   physics.threads = 1;
   test::TankSpec tank;
   tank.d0_m = 0.01;
@@ -94,14 +102,16 @@ FluidState stirred_tank(LaneWidth lanes) {
   for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
     s.particles.u[i] = speed(rng);
     s.particles.w[i] = speed(rng);
+    if (delta_sph) s.particles.rho[i] *= 1.0 + 0.01 * speed(rng);
   }
   s.model.lanes = lanes;
   s.evaluate_rates_now();
   return s;
 }
 
-void expect_matches_brute_force(LaneWidth lanes) {
-  const FluidState s = stirred_tank(lanes);
+void expect_matches_brute_force(LaneWidth lanes, bool delta_sph = false) {
+  const FluidState s = stirred_tank(lanes, delta_sph);
+  ASSERT_EQ(s.model.delta_sph.has_value(), delta_sph);
   const BruteRates brute = brute_force_rates(s);
   ASSERT_GT(brute.ax.size(), 500u);
   double drho_scale = 0.0, a_scale = s.model.gravity_m_s2;
@@ -127,6 +137,17 @@ TEST(RatePasses, FourLaneBlocksMatchBruteForcePairSums) {
 TEST(RatePasses, EightLaneBlocksMatchBruteForcePairSums) {
   if (fastest_lane_width() != LaneWidth::avx512) GTEST_SKIP() << "this CPU has no AVX-512";
   expect_matches_brute_force(LaneWidth::avx512);
+}
+
+// Delta-SPH's term shares the pair's one division (1/(r rho_b (r^2 + eta^2)), block_sums.hpp); the
+// brute force calls DeltaSph::rate pair by pair.
+TEST(RatePasses, FourLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
+  expect_matches_brute_force(LaneWidth::avx2, true);
+}
+
+TEST(RatePasses, EightLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
+  if (fastest_lane_width() != LaneWidth::avx512) GTEST_SKIP() << "this CPU has no AVX-512";
+  expect_matches_brute_force(LaneWidth::avx512, true);
 }
 
 TEST(BandCursor, WalkedBoundsEqualBisectionOnASortedColumn) {
