@@ -89,7 +89,7 @@ def planned_scenes_pass_check(flume):
                     check(p["physics"] == ac.BASES[base], f"{base}/{name}: resolution point runs the base physics")
                 if p["h_over_d0"] > 20:
                     continue  # the finer lattices take seconds each to build; the physics is the same as at 10-20
-                r = subprocess.run([flume, "check", os.path.join(study, name, "scene.yaml")],
+                r = subprocess.run([flume, "check", "--no-timing", os.path.join(study, name, "scene.yaml")],
                                    capture_output=True, text=True)
                 check(r.returncode == 0, f"{base}/{name}: flume check exit {r.returncode}: {r.stderr.strip()[-300:]}")
 

@@ -20,11 +20,17 @@ void register_check_command(CLI::App& app) {
       "check", "Validate a scene and print the active physics, particle counts, memory estimate and "
                "estimated run time, without running it");
   cmd->add_option("scene", *scene_path, "scene file (YAML)")->required();
+  auto no_timing = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "threads the estimate assumes (0: all cores)");
-  cmd->callback([scene_path, threads] {
+  cmd->add_flag("--no-timing", *no_timing,
+                "do not step the scene to time it (about half a second); estimate from the benchmark's "
+                "throughput for this CPU's lanes instead");
+  cmd->callback([scene_path, threads, no_timing] {
     try {
       const scene::Scene s = scene::load_scene(*scene_path);
-      const run::SceneSummary summary = run::summarise_scene(s, *threads);
+      run::TimingBudget timing;
+      if (*no_timing) timing.max_steps = 0;
+      const run::SceneSummary summary = run::summarise_scene(s, *threads, timing);
       std::cout << run::format_summary(s, summary);
       set_exit_code(0);
     } catch (const scene::SceneError& e) {

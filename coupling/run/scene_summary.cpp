@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace coflume::run {
 
@@ -20,7 +21,7 @@ constexpr double kAvx512ParticleStepsPerSecondPerCore = 3.5e6;
 constexpr double kAvx2ParticleStepsPerSecondPerCore = 2.4e6;
 }  // namespace
 
-SceneSummary summarise_scene(const scene::Scene& scene, int threads) {
+SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudget timing) {
   SceneSummary s;
   sph::FluidSetup setup = scene::build_fluid_setup(scene);
   for (const auto& p : setup.particles) {
@@ -30,7 +31,7 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads) {
   }
   s.threads = threads > 0 ? threads : omp_get_max_threads();
   setup.physics.threads = s.threads;
-  const sph::Fluid fluid(std::move(setup));
+  sph::Fluid fluid(std::move(setup));
   s.active_physics = fluid.active_physics();
   s.smoothing_length_m = fluid.smoothing_length_m();
   s.initial_dt_s = fluid.stable_time_step();
@@ -42,6 +43,25 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads) {
       (avx512 ? kAvx512ParticleStepsPerSecondPerCore : kAvx2ParticleStepsPerSecondPerCore) * s.threads;
   const double particles =
       static_cast<double>(s.fluid_particles + s.wall_particles + s.paddle_particles);
+  if (timing.max_steps > 0) {
+    // This scene's physics, particle count and thread count on this machine (the paddle at rest):
+    // the benchmark figure is one physics on one machine, and these VMs differ by 2-3x.
+    try {
+      fluid.step(fluid.stable_time_step());   // first step: caches, lazy allocations
+      const double start = omp_get_wtime();
+      double elapsed = 0.0;
+      while (s.timed_steps < 2 || (s.timed_steps < timing.max_steps && elapsed < timing.wall_s)) {
+        fluid.step(fluid.stable_time_step());
+        ++s.timed_steps;
+        elapsed = omp_get_wtime() - start;
+      }
+      s.assumed_particle_steps_per_s = particles * s.timed_steps / elapsed;
+    } catch (const std::exception& e) {
+      // A monitor that trips in the first steps is the run's business; the estimate falls back.
+      s.timed_steps = 0;
+      s.timing_note = e.what();
+    }
+  }
   s.estimated_wall_s = s.estimated_steps * particles / s.assumed_particle_steps_per_s;
   return s;
 }
@@ -62,11 +82,19 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                      total ? static_cast<double>(s.memory_bytes) / static_cast<double>(total) : 0.0);
   out += fmt::format("time step:      {:.3g} s at the start -> about {:.0f} steps\n", s.initial_dt_s,
                      s.estimated_steps);
-  out += fmt::format("run time:       about {:.0f} s on {} thread(s) (assuming {:.2g} particle-steps/s "
-                     "from bench/sph_step_bench: {:.2g} M per core with this CPU's {} lanes, perfect "
-                     "scaling assumed)\n",
-                     s.estimated_wall_s, s.threads, s.assumed_particle_steps_per_s,
-                     s.assumed_particle_steps_per_s / s.threads / 1e6, s.lanes);
+  if (s.timed_steps > 0) {
+    out += fmt::format("run time:       about {:.0f} s on {} thread(s) ({:.2g} particle-steps/s measured "
+                       "over {} steps of this scene here, {} lanes; the step shrinks once waves break, "
+                       "so a run may take longer)\n",
+                       s.estimated_wall_s, s.threads, s.assumed_particle_steps_per_s, s.timed_steps, s.lanes);
+  } else {
+    out += fmt::format("run time:       about {:.0f} s on {} thread(s) (assuming {:.2g} particle-steps/s "
+                       "from bench/sph_step_bench: {:.2g} M per core with this CPU's {} lanes, perfect "
+                       "scaling assumed; {})\n",
+                       s.estimated_wall_s, s.threads, s.assumed_particle_steps_per_s,
+                       s.assumed_particle_steps_per_s / s.threads / 1e6, s.lanes,
+                       s.timing_note.empty() ? "not timed here" : "timing stopped: " + s.timing_note);
+  }
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   return out;

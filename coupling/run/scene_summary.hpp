@@ -18,12 +18,22 @@ struct SceneSummary {
   double estimated_steps = 0.0;       // end_time / initial dt
   std::size_t memory_bytes = 0;       // the solver's own count, after construction
   int threads = 1;
-  double estimated_wall_s = 0.0;      // from the benchmarked throughput below
+  double estimated_wall_s = 0.0;      // estimated_steps at the throughput below
   double assumed_particle_steps_per_s = 0.0;
   std::string lanes;                  // the CPU's SIMD lanes the assumed throughput is for
+  int timed_steps = 0;                // steps of this scene timed here (0: the benchmark figure used)
+  std::string timing_note;            // why the timing stopped, where it did
 };
 
-SceneSummary summarise_scene(const scene::Scene& scene, int threads);
+// How long summarise_scene may step the scene's own fluid to measure its throughput on this machine:
+// after one untimed step, steps until `wall_s` has passed (at least 2, at most `max_steps`). With
+// max_steps 0 nothing is stepped and the benchmark figure of this CPU's lanes is assumed.
+struct TimingBudget {
+  double wall_s = 0.5;
+  int max_steps = 50;
+};
+
+SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudget timing = {});
 std::string format_summary(const scene::Scene& scene, const SceneSummary& summary);
 
 }  // namespace coflume::run

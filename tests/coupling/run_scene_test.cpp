@@ -3,12 +3,14 @@
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/output_folder.hpp"
 #include "coupling/run/run_scene.hpp"
+#include "coupling/run/scene_summary.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -105,6 +107,30 @@ TEST(FlumeCommand, CheckPrintsParticleCountsAndExitsZero) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("particles:"), std::string::npos) << text;
   EXPECT_NE(text.find("active physics:"), std::string::npos) << text;
+}
+
+// flume check times a few steps of the scene itself (the benchmark's figure is one physics on one
+// machine; VMs here differ 2-3x): at least 2 timed steps after an untimed one, at most the budget's,
+// and the estimate is the step count at that measured rate. With no budget it falls back to the
+// benchmark figure of this CPU's lanes and steps nothing.
+TEST(SceneSummary, RunTimeEstimateComesFromTimedStepsOfTheSceneItself) {
+  const scene::Scene tiny = scene::load_scene(kTiny);
+  const SceneSummary timed = summarise_scene(tiny, 1, TimingBudget{.wall_s = 0.05, .max_steps = 8});
+  EXPECT_GE(timed.timed_steps, 2);
+  EXPECT_LE(timed.timed_steps, 8);
+  ASSERT_TRUE(std::isfinite(timed.assumed_particle_steps_per_s));
+  EXPECT_GT(timed.assumed_particle_steps_per_s, 0.0);
+  const double particles =
+      static_cast<double>(timed.fluid_particles + timed.wall_particles + timed.paddle_particles);
+  EXPECT_NEAR(timed.estimated_wall_s, timed.estimated_steps * particles / timed.assumed_particle_steps_per_s,
+              1e-9 * timed.estimated_wall_s);
+  EXPECT_NE(format_summary(tiny, timed).find("measured over"), std::string::npos);
+
+  const SceneSummary untimed = summarise_scene(tiny, 1, TimingBudget{.wall_s = 0.0, .max_steps = 0});
+  EXPECT_EQ(untimed.timed_steps, 0);
+  EXPECT_TRUE(untimed.assumed_particle_steps_per_s == 2.4e6 || untimed.assumed_particle_steps_per_s == 3.5e6)
+      << untimed.assumed_particle_steps_per_s;
+  EXPECT_NE(format_summary(tiny, untimed).find("not timed here"), std::string::npos);
 }
 
 }  // namespace
