@@ -281,6 +281,10 @@ def collect_point(study, p):
     r["status"] = m.get("status")
     r["particles"] = m.get("particles")
     r["threads"] = m.get("threads")
+    if m.get("machine"):
+        # Where the run ran (flume writes it into the manifest), not where it is collected.
+        mm = m["machine"]
+        r["machine"] = f"{mm.get('cpu', '?')} with {mm.get('simd_lanes', '?')} lanes, {mm.get('logical_cores', '?')} cores"
     full_t = lnec_scene.END_TIME_S
     if m.get("status") == "completed":
         r.update({"steps": m.get("steps"), "mean_dt_s": m.get("mean_dt_s"), "wall_time_s": m.get("wall_s"),
@@ -340,7 +344,8 @@ def height_errors(study, results):
         for g in ("G1", "G2", "G3"):
             h = r["wave_heights"][g]["mean_height_m"]
             e_th.append((h - th) / th)
-            if finest and finest is not r:
+            # A stored finest run may have kept only its height errors (no per-gauge heights).
+            if finest and finest is not r and "wave_heights" in finest:
                 hf = finest["wave_heights"][g]["mean_height_m"]
                 e_fine.append((h - hf) / hf)
         r["height_error_vs_theory"] = float(np.nanmean(np.abs(e_th)))
@@ -440,8 +445,11 @@ def machine_line(load=True):
     except OSError:
         pass
     # The vector width matters as much as the name: "AMD EPYC" VMs came with and without AVX-512.
-    isa = "with AVX-512" if " avx512f" in flags else "AVX2 only" if " avx2" in flags else "no AVX2"
-    line = f"{cpu} {isa}, {os.cpu_count()} cores"
+    tokens = set(flags.split())
+    # The feature set the SPH loops need for their eight-lane form (sph/core/rate_evaluation.cpp).
+    avx512 = {"avx512f", "avx512dq", "avx512vl", "avx512bw", "avx512cd"} <= tokens
+    isa = "AVX-512" if avx512 else "AVX2" if "avx2" in tokens else "no AVX2"
+    line = f"{cpu} with {isa} lanes, {os.cpu_count()} cores"   # the form flume's manifest gives
     return line + f" (load average {os.getloadavg()[0]:.1f} at collection)" if load else line
 
 
@@ -451,6 +459,10 @@ def machine_line(load=True):
 # entry ran the same physics, d0 and end time; so is a completed stored point whose rerun in the study
 # has not finished. The study folder's result wins otherwise.
 STORE_KEYS = ("base", "physics", "d0_m", "end_time_s", "partial")
+# Numbers a stored entry may hold as null (strict JSON has no NaN): read back as NaN.
+STORE_NUMBERS = ("height_error_vs_finest", "height_error_vs_theory", "wave_end_s", "error_vs_experiment",
+                 "error_vs_seed_sph", "simulated_m3_per_m", "mean_height_m", "full_wall_time_s",
+                 "volume_so_far_m3_per_m", "final_volume_m3_per_m")
 
 
 def store_path(args):
@@ -461,42 +473,79 @@ def store_path(args):
     return os.path.join(os.path.dirname(os.path.abspath(args.doc)), f"accuracy_cost_{args.base}_results.json")
 
 
+def _nan_to_null(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, dict):
+        return {k: _nan_to_null(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_nan_to_null(x) for x in v]
+    return v
+
+
+def _null_to_nan(v, key=None):
+    if v is None and key in STORE_NUMBERS:
+        return float("nan")
+    if isinstance(v, dict):
+        return {k: _null_to_nan(x, k) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_null_to_nan(x, key) for x in v]
+    return v
+
+
 def load_store(path):
+    """The stored entries, a list (one point name may appear with different physics, d0 or end time)."""
     if not path or not os.path.exists(path):
-        return {}
+        return []
     with open(path) as f:
         data = json.load(f)
-    return {r["name"]: r for r in data.get("points", [])}
+    return [_null_to_nan(r) for r in data.get("points", [])]
 
 
 def same_point(a, b):
-    return all(json.dumps(a.get(k), sort_keys=True) == json.dumps(b.get(k), sort_keys=True) for k in STORE_KEYS)
+    return a.get("name") == b.get("name") and all(
+        json.dumps(a.get(k), sort_keys=True) == json.dumps(b.get(k), sort_keys=True) for k in STORE_KEYS)
+
+
+def stored_match(stored, r):
+    return next((s for s in stored if same_point(s, r)), None)
 
 
 def merge_with_store(results, stored):
     out = []
     for r in results:
-        s = stored.get(r["name"])
-        use = s is not None and same_point(r, s) and (
+        s = stored_match(stored, r)
+        use = s is not None and (
             r["status"] == "not started" or (s.get("status") == "completed" and r["status"] != "completed"))
         out.append({**s, "from_store": True} if use else r)
     return out
 
 
-def save_store(path, results, stored, study):
+def save_store(path, results, stored, study, machine):
+    """Writes the stored entries with this collection's results in place of their own earlier entry
+    (same name, physics, d0 and end time); entries of other points, or of the same name with other
+    physics, are kept. An unchanged result keeps the date it was first collected."""
     today = time.strftime("%Y-%m-%d")
-    keep = dict(stored)
+    keep = [dict(s) for s in stored]
     for r in results:
-        if r["status"] == "not started":
+        if r["status"] == "not started" or r.get("from_store"):
             continue
-        if r.get("from_store"):
-            keep[r["name"]] = {k: v for k, v in r.items() if k != "from_store"}
+        entry = {**r, "collected": today, "study": study, "machine": r.get("machine", machine)}
+        old = stored_match(keep, r)
+        if old is not None:
+            same = all(json.dumps(_nan_to_null(old.get(k)), sort_keys=True) == json.dumps(_nan_to_null(r.get(k)), sort_keys=True)
+                       for k in r)
+            if same:
+                entry["collected"] = old.get("collected", today)
+            keep[keep.index(old)] = entry
         else:
-            keep[r["name"]] = {**r, "collected": today, "study": study, "machine": machine_line(load=False)}
+            keep.append(entry)
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
-        json.dump({"about": "scripts/accuracy_cost.py collect: one entry per point, the last collected result",
-                   "points": sorted(keep.values(), key=lambda r: r["name"])}, f, indent=1, default=float)
+        json.dump({"about": "scripts/accuracy_cost.py collect: one entry per point (name, physics, d0, end time), "
+                            "the last collected result",
+                   "points": _nan_to_null(sorted(keep, key=lambda r: (r["name"], r.get("d0_m", 0))))},
+                  f, indent=1, allow_nan=False)
     os.replace(tmp, path)
 
 
@@ -508,7 +557,7 @@ def collect(args):
     results = merge_with_store([collect_point(study, p) for p in pts], stored)
     finest = height_errors(study, results)
     if store:
-        save_store(store, results, stored, study)
+        save_store(store, results, stored, study, machine_line(load=False))
     with open(os.path.join(study, "results.json"), "w") as f:
         json.dump(results, f, indent=1, default=float)
     cols = ["name", "h_over_d0", "status", "particles", "steps", "mean_dt_s", "wall_time_s", "full_wall_time_s",
@@ -545,7 +594,7 @@ def other_bases_cheapest(store, base):
         path = os.path.join(os.path.dirname(store), f"accuracy_cost_{b}_results.json")
         if b == base or not os.path.exists(path):
             continue
-        ok = [r for r in load_store(path).values() if r.get("status") == "completed" and within_target(r)]
+        ok = [r for r in load_store(path) if r.get("status") == "completed" and within_target(r)]
         out.append((b, min(ok, key=lambda r: r["wall_time_s"]) if ok else None))
     return out
 
@@ -559,12 +608,12 @@ def write_doc(path, results, finest, figs, study, store=None):
              "the case is `cases/lnec_breakwater` (docs/lnec_breakwater.md). Re-run the command after more points "
              "finish and this page and the store are rewritten.\n")
     # Where each point ran: the stored points name their machine and date, the study's ran here.
-    where = {}
+    where, here = {}, machine_line(load=False)
     for r in results:
         if r["status"] == "not started":
             continue
         key = (f"{r.get('machine', '?')}, collected {r.get('collected', '?')}" if r.get("from_store")
-               else f"{machine_line()}, this collection")
+               else f"{r.get('machine', here)}, this collection")
         where[key] = where.get(key, 0) + 1
     L.append("**Machines:** " + "; ".join(f"{k} ({n} point{'s' if n > 1 else ''})" for k, n in where.items())
              + ". Each point ran as its own `flume run` process on "

@@ -5,6 +5,7 @@ gradient correction while a density model replaces the base's, and the result st
 scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -42,35 +43,56 @@ def merge_rules():
 def store_rules():
     """The result store: a point the study does not hold comes from the store only when the stored entry
     ran the same physics, d0 and end time; a completed stored point outlives an unfinished rerun; a
-    study result otherwise wins; saving keeps the entries the study did not touch."""
+    study result otherwise wins; saving keeps the entries the study did not touch, and an entry of the
+    same name with other physics beside the new one; NaN goes to the file as null and comes back; a
+    stored finest run without per-gauge heights gives no height error against it (no crash)."""
     args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1)
     pts = {p["name"]: p for p in ac.points(args)}
-    done = {**pts["res_H10"], "status": "completed", "wall_time_s": 200.0}
+    done = {**pts["res_H10"], "status": "completed", "wall_time_s": 200.0, "height_error_vs_finest": float("nan")}
     other = {**pts["res_H15"], "status": "completed", "physics": ac.BASES["dynamic_corrected"]}
     h20 = {**pts["res_H20"], "status": "completed", "wall_time_s": 1500.0}
     h30 = {**pts["res_H30"], "status": "completed", "wall_time_s": 5000.0}
-    stored = {"res_H10": done, "res_H15": other, "res_H20": h20, "res_H30": h30}
-    study = [{**pts["res_H10"], "status": "not started"}, {**pts["res_H15"], "status": "not started"},
+    stored = [done, other, h20, h30]
+    study = [{**pts["res_H10"], "status": "not started"}, {**pts["res_H15"], "status": "completed", "wall_time_s": 900.0},
              {**pts["res_H20"], "status": "running", "wall_time_s": 10.0},
              {**pts["res_H30"], "status": "completed", "wall_time_s": 4000.0}]
     merged = {r["name"]: r for r in ac.merge_with_store(study, stored)}
     check(merged["res_H10"].get("from_store") and merged["res_H10"]["wall_time_s"] == 200.0,
           "a point absent from the study comes from the store")
-    check(merged["res_H15"]["status"] == "not started", "a stored point with other physics is not used")
+    check(not merged["res_H15"].get("from_store") and merged["res_H15"]["wall_time_s"] == 900.0,
+          "a stored point with other physics is not used")
     check(merged["res_H20"].get("from_store") and merged["res_H20"]["status"] == "completed",
           "a completed stored point outlives an unfinished rerun")
     check(not merged["res_H30"].get("from_store") and merged["res_H30"]["wall_time_s"] == 4000.0,
           "a completed study point replaces the stored one")
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "store.json")
-        ac.save_store(path, list(merged.values()), stored, "/study")
+        ac.save_store(path, list(merged.values()), stored, "/study", "test machine")
+        text = open(path).read()
+        check("NaN" not in text, "the store is strict JSON (no NaN)")
         again = ac.load_store(path)
-        check(set(again) == {"res_H10", "res_H15", "res_H20", "res_H30"}, f"the store keeps every entry: {sorted(again)}")
-        check(again["res_H30"]["wall_time_s"] == 4000.0 and again["res_H30"]["study"] == "/study",
+        names = sorted(r["name"] for r in again)
+        check(names == ["res_H10", "res_H15", "res_H15", "res_H20", "res_H30"],
+              f"the store keeps every entry, and both res_H15 (two physics): {names}")
+        h30_again = [r for r in again if r["name"] == "res_H30"]
+        check(len(h30_again) == 1 and h30_again[0]["wall_time_s"] == 4000.0 and h30_again[0]["study"] == "/study"
+              and h30_again[0]["machine"] == "test machine",
               "the store takes the study's new result with where it came from")
-        check(again["res_H15"]["physics"] == ac.BASES["dynamic_corrected"], "an untouched stored entry is kept as it was")
-        check(not any("from_store" in r for r in again.values()), "the store does not record the merge flag")
+        h10_again = [r for r in again if r["name"] == "res_H10"][0]
+        check(isinstance(h10_again["height_error_vs_finest"], float) and math.isnan(h10_again["height_error_vs_finest"]),
+              "NaN comes back from the store as NaN")
+        check(any(r["name"] == "res_H15" and r["physics"] == ac.BASES["dynamic_corrected"] for r in again),
+              "an untouched stored entry is kept as it was")
+        check(not any("from_store" in r for r in again), "the store does not record the merge flag")
         check(os.listdir(tmp) == ["store.json"], f"no temporary file left: {os.listdir(tmp)}")
+    # A stored finest run (H/d0 = 30) that kept no per-gauge heights beside a study point that has them.
+    heights = {g: {"mean_height_m": 0.14} for g in ("G1", "G2", "G3")}
+    results = [{**pts["res_H10"], "status": "completed", "wave_heights": heights},
+               {**pts["res_H30"], "status": "completed", "from_store": True}]
+    finest = ac.height_errors("/nonexistent", results)
+    check(finest["name"] == "res_H30" and math.isnan(results[0]["height_error_vs_finest"])
+          and results[0]["height_error_vs_theory"] == 0.0,
+          "a finest run without per-gauge heights gives NaN against it and the theory error still")
 
 
 def planned_scenes_pass_check(flume):

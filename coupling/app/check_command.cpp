@@ -23,8 +23,8 @@ void register_check_command(CLI::App& app) {
   auto no_timing = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "threads the estimate assumes (0: all cores)");
   cmd->add_flag("--no-timing", *no_timing,
-                "do not step the scene to time it (about half a second); estimate from the benchmark's "
-                "throughput for this CPU's lanes instead");
+                "do not step the scene to time it (half a second, or 3 steps where a step takes longer); "
+                "estimate from the benchmark's throughput for this CPU's lanes instead");
   cmd->callback([scene_path, threads, no_timing] {
     try {
       const scene::Scene s = scene::load_scene(*scene_path);

@@ -1,11 +1,31 @@
 #include "coupling/run/manifest.hpp"
 
 #include "coupling/run/atomic_file.hpp"
+#include "sph/core/rate_evaluation.hpp"
+
+#include <fstream>
+#include <string>
+#include <thread>
 
 namespace coflume::run {
 
 void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest) {
   write_file_atomically(dir / "manifest.json", manifest.dump(2) + "\n");
+}
+
+nlohmann::json machine_description() {
+  std::string cpu = "unknown";
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  const bool avx512 = sph::fastest_lane_width() == sph::LaneWidth::avx512;
+  return {{"cpu", cpu}, {"simd_lanes", avx512 ? "AVX-512" : "AVX2"},
+          {"logical_cores", std::thread::hardware_concurrency()}};
 }
 
 }  // namespace coflume::run

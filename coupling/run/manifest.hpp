@@ -11,4 +11,8 @@ namespace coflume::run {
 
 void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest);
 
+// The machine a run (or a resumed part of it) ran on: CPU model, the SIMD lanes the SPH loops use
+// and the logical cores. These VMs differ 2-3x in speed, so a wall time means little without it.
+nlohmann::json machine_description();
+
 }  // namespace coflume::run

@@ -274,6 +274,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
                 {"scene", {{"name", scene.name}, {"source_file", scene.source_file}}},
                 {"fluid", scene.fluid},
                 {"started_utc", utc_now()},
+                {"machine", machine_description()},
                 {"status", "running"}};
   manifest.update(fluid->describe());
 
@@ -317,7 +318,8 @@ RunResult resume_run(const RunOptions& options) {
 
   manifest["status"] = "running";
   for (const char* stale : {"signal", "stopped_at_s", "error", "failed_at_s", "last_good"}) manifest.erase(stale);
-  json entry{{"from_s", meta.at("time_s")}, {"steps", meta.at("steps")}, {"utc", utc_now()}};
+  json entry{{"from_s", meta.at("time_s")}, {"steps", meta.at("steps")}, {"utc", utc_now()},
+             {"machine", machine_description()}};
   if (!monitors.empty()) entry["monitors"] = monitors;
   manifest["resumed"].push_back(entry);
   CoupledRun run(scene, options, std::move(fluid), std::move(manifest), &checkpoint);

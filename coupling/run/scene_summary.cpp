@@ -55,14 +55,15 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
         ++s.timed_steps;
         elapsed = omp_get_wtime() - start;
       }
-      s.assumed_particle_steps_per_s = particles * s.timed_steps / elapsed;
+      if (elapsed > 0.0 && particles > 0.0) s.assumed_particle_steps_per_s = particles * s.timed_steps / elapsed;
+      else s.timed_steps = 0;   // nothing measurable: keep the benchmark figure
     } catch (const std::exception& e) {
       // A monitor that trips in the first steps is the run's business; the estimate falls back.
       s.timed_steps = 0;
       s.timing_note = e.what();
     }
   }
-  s.estimated_wall_s = s.estimated_steps * particles / s.assumed_particle_steps_per_s;
+  s.estimated_wall_s = particles > 0.0 ? s.estimated_steps * particles / s.assumed_particle_steps_per_s : 0.0;
   return s;
 }
 

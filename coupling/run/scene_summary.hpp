@@ -26,8 +26,9 @@ struct SceneSummary {
 };
 
 // How long summarise_scene may step the scene's own fluid to measure its throughput on this machine:
-// after one untimed step, steps until `wall_s` has passed (at least 2, at most `max_steps`). With
-// max_steps 0 nothing is stepped and the benchmark figure of this CPU's lanes is assumed.
+// one untimed step, then timed steps until `wall_s` has passed or `max_steps` were taken, but at
+// least 2 (so a large scene takes 3 steps whatever wall_s says). With max_steps 0 nothing is stepped
+// and the benchmark figure of this CPU's lanes is assumed.
 struct TimingBudget {
   double wall_s = 0.5;
   int max_steps = 50;

@@ -6,6 +6,7 @@
 #include "coupling/run/scene_summary.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
+#include "sph/core/rate_evaluation.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,12 @@ TEST(RunScene, WritesSceneCopyManifestSeriesAndSnapshots) {
   EXPECT_EQ(m["steps"], r.steps);
   EXPECT_EQ(m["scene"]["name"], "tiny_tank");
   EXPECT_FALSE(m["active_physics"].empty());
+  // Where it ran: a wall time means little without the machine (the lanes as the solver picks them).
+  ASSERT_TRUE(m.contains("machine"));
+  EXPECT_FALSE(m["machine"]["cpu"].get<std::string>().empty());
+  EXPECT_EQ(m["machine"]["simd_lanes"],
+            sph::fastest_lane_width() == sph::LaneWidth::avx512 ? "AVX-512" : "AVX2");
+  EXPECT_GT(m["machine"]["logical_cores"].get<int>(), 0);
   const io::TimeSeries probes = io::read_csv_time_series(out / "probes.csv");
   ASSERT_EQ(probes.names.size(), 2u);
   EXPECT_EQ(probes.names[0], "eta_mid_m");

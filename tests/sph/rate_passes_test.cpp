@@ -41,7 +41,13 @@ BruteRates brute_force_rates(const FluidState& s) {
       if (!(r2 < support2)) continue;
       const double f = k.grad_factor(r2), du = ps.u[a] - ps.u[b], dw = ps.w[a] - ps.w[b];
       drho += ps.mass[b] * f * (du * dx + dw * dz);
-      if (s.model.delta_sph && b < nf) drho += s.model.delta_sph->rate(ps.rho[a], ps.rho[b], dz, ps.mass[b], r2, f);
+      if (s.model.delta_sph && b < nf) {
+        // Molteni & Colagrossi's term with the hydrostatic correction, written out here rather than
+        // through DeltaSph::rate (which the block loop shares a helper with).
+        const DeltaSph& d = *s.model.delta_sph;
+        const double diff = ps.rho[b] - ps.rho[a] - d.hydrostatic_gradient_kg_m4 * dz;
+        drho += -2.0 * d.coefficient_m2_s * diff * r2 * f / (r2 + d.eta2_m2) * ps.mass[b] / ps.rho[b];
+      }
       const double v = -ps.mass[b] / ps.rho[b] * f;   // V_b F, with (u_b - u_a) = -(du, dw)
       dudx += v * du * dx;
       dudz += v * du * dz;
@@ -140,7 +146,7 @@ TEST(RatePasses, EightLaneBlocksMatchBruteForcePairSums) {
 }
 
 // Delta-SPH's term shares the pair's one division (1/(r rho_b (r^2 + eta^2)), block_sums.hpp); the
-// brute force calls DeltaSph::rate pair by pair.
+// brute force writes the term out pair by pair with its own divisions.
 TEST(RatePasses, FourLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
   expect_matches_brute_force(LaneWidth::avx2, true);
 }
