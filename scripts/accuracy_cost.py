@@ -586,7 +586,8 @@ def within_target(r):
 
 
 def other_bases_cheapest(store, base):
-    """(base, cheapest completed point within 15 % or None) for every other base's store beside this one."""
+    """(base, cheapest completed point within 15 % or None, the completed points) for every other base's
+    store beside this one."""
     if not store:
         return []
     out = []
@@ -594,8 +595,9 @@ def other_bases_cheapest(store, base):
         path = os.path.join(os.path.dirname(store), f"accuracy_cost_{b}_results.json")
         if b == base or not os.path.exists(path):
             continue
-        ok = [r for r in load_store(path) if r.get("status") == "completed" and within_target(r)]
-        out.append((b, min(ok, key=lambda r: r["wall_time_s"]) if ok else None))
+        done = [r for r in load_store(path) if r.get("status") == "completed"]
+        ok = [r for r in done if within_target(r)]
+        out.append((b, min(ok, key=lambda r: r["wall_time_s"]) if ok else None, done))
     return out
 
 
@@ -691,13 +693,17 @@ def write_doc(path, results, finest, figs, study, store=None):
     if others:
         L.append("**The other bases' stores beside this page** (their own pages: `collect --base B --doc PAGE`), the "
                  "cheapest point within 15 % of each:\n")
-        for b, r in others:
+        for b, r, done in others:
             L.append(f"- `--base {b}`: " + (f"{r['name']} ({r['particles']} particles), {fmt_time(r['wall_time_s'])} "
-                                            f"on {r.get('threads', '?')} thread(s), W2-W6 "
+                                            f"on {r.get('threads', '?')} thread(s) of {r.get('machine', '?')} "
+                                            f"(collected {r.get('collected', '?')}), W2-W6 "
                                             + " / ".join(f"{100 * r['overtopping'][k]['error_vs_experiment']:+.1f}"
                                                          for k in range(1, 6))
                                             + f" %, a speed-up of {SEED_WALL_H * 3600 / r['wall_time_s']:.0f}x"
-                                            if r else "no point within 15 %"))
+                                            if r else "no stored point within 15 % (completed: "
+                                            + ", ".join(f"{d['name']} W2-W6 " + " / ".join(
+                                                f"{100 * d['overtopping'][k]['error_vs_experiment']:+.1f}"
+                                                for k in range(1, 6)) + " %" for d in done) + ")"))
         L.append("")
     L.append(f"Study folder at collection: `{study}`; `commands.txt` and `slurm_array.sh` there hold the same command "
              "per point (a stored point names the folder it ran in, `study` in the store).\n")
