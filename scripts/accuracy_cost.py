@@ -585,6 +585,11 @@ def within_target(r):
     return "overtopping" in r and all(abs(r["overtopping"][k]["error_vs_experiment"]) <= 0.15 for k in range(1, 6))
 
 
+def w2_w6(r):
+    """The cumulative overtopping errors after W2-W6 in percent, as "+1.1 / -8.5 / ..."."""
+    return " / ".join(f"{100 * r['overtopping'][k]['error_vs_experiment']:+.1f}" for k in range(1, 6))
+
+
 def other_bases_cheapest(store, base):
     """(base, cheapest completed point within 15 % or None, the completed points) for every other base's
     store beside this one."""
@@ -694,16 +699,14 @@ def write_doc(path, results, finest, figs, study, store=None):
         L.append("**The other bases' stores beside this page** (their own pages: `collect --base B --doc PAGE`), the "
                  "cheapest point within 15 % of each:\n")
         for b, r, done in others:
-            L.append(f"- `--base {b}`: " + (f"{r['name']} ({r['particles']} particles), {fmt_time(r['wall_time_s'])} "
-                                            f"on {r.get('threads', '?')} thread(s) of {r.get('machine', '?')} "
-                                            f"(collected {r.get('collected', '?')}), W2-W6 "
-                                            + " / ".join(f"{100 * r['overtopping'][k]['error_vs_experiment']:+.1f}"
-                                                         for k in range(1, 6))
-                                            + f" %, a speed-up of {SEED_WALL_H * 3600 / r['wall_time_s']:.0f}x"
-                                            if r else "no stored point within 15 % (completed: "
-                                            + ", ".join(f"{d['name']} W2-W6 " + " / ".join(
-                                                f"{100 * d['overtopping'][k]['error_vs_experiment']:+.1f}"
-                                                for k in range(1, 6)) + " %" for d in done) + ")"))
+            if r:
+                L.append(f"- `--base {b}`: {r['name']} ({r['particles']} particles), {fmt_time(r['wall_time_s'])} on "
+                         f"{r.get('threads', '?')} thread(s) of {r.get('machine', '?')} (collected "
+                         f"{r.get('collected', '?')}), W2-W6 {w2_w6(r)} %, a speed-up of "
+                         f"{SEED_WALL_H * 3600 / r['wall_time_s']:.0f}x")
+            else:
+                L.append(f"- `--base {b}`: no stored point within 15 % (completed: "
+                         + ", ".join(f"{d['name']} W2-W6 {w2_w6(d)} %" for d in done) + ")")
         L.append("")
     L.append(f"Study folder at collection: `{study}`; `commands.txt` and `slurm_array.sh` there hold the same command "
              "per point (a stored point names the folder it ran in, `study` in the store).\n")

@@ -23,8 +23,7 @@ nlohmann::json machine_description() {
       break;
     }
   }
-  const bool avx512 = sph::fastest_lane_width() == sph::LaneWidth::avx512;
-  return {{"cpu", cpu}, {"simd_lanes", avx512 ? "AVX-512" : "AVX2"},
+  return {{"cpu", cpu}, {"simd_lanes", sph::lane_width_name(sph::fastest_lane_width())},
           {"logical_cores", std::thread::hardware_concurrency()}};
 }
 

@@ -37,8 +37,9 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   s.initial_dt_s = fluid.stable_time_step();
   s.estimated_steps = scene.end_time_s / s.initial_dt_s;
   s.memory_bytes = fluid.memory_bytes();
-  const bool avx512 = sph::fastest_lane_width() == sph::LaneWidth::avx512;
-  s.lanes = avx512 ? "AVX-512" : "AVX2";
+  const sph::LaneWidth lanes = sph::fastest_lane_width();
+  const bool avx512 = lanes == sph::LaneWidth::avx512;
+  s.lanes = sph::lane_width_name(lanes);
   s.assumed_particle_steps_per_s =
       (avx512 ? kAvx512ParticleStepsPerSecondPerCore : kAvx2ParticleStepsPerSecondPerCore) * s.threads;
   const double particles =

@@ -65,10 +65,11 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
   for (std::uint32_t j = b; j < e; ++j) {
     const V dx = a.x - f.x[j], dz = a.z - f.z[j];
     const V r2 = dx * dx + dz * dz;
+    const auto in = r2 < support2;
     // A candidate outside every lane's support adds exact zeros (F = 0 below, every term carries F):
     // skip its work. The sums are bit-identical for finite data; only a NaN or inf at an out-of-support
     // neighbour no longer reaches them (0 * inf), in a state that has blown up already.
-    if (!any_lane(r2 < support2)) continue;
+    if (!any_lane(in)) continue;
     const double rho_b = f.rho[j], m = f.mass[j];
     // One division for 1/r and 1/rho_b: inv = 1/(r rho_b); with delta-SPH also for 1/(r^2 + eta^2):
     // inv_s = 1/(r rho_b (r^2 + eta^2)).
@@ -81,7 +82,7 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
     } else {
       inv = 1.0 / (r * rho_b);
     }
-    const V F = select(r2 < support2, kernel.grad_factor_at(r, inv * rho_b), V{});
+    const V F = select(in, kernel.grad_factor_at(r, inv * rho_b), V{});
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];
     const V mF = m * F;
     s.drho += mF * (dux * dx + duz * dz);

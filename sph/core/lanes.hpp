@@ -83,7 +83,6 @@ inline double max_of(double a, double b) { return a > b ? a : b; }
 inline Lanes max_of(Lanes a, Lanes b) { return a > b ? a : b; }
 inline double select(bool c, double a, double b) { return c ? a : b; }
 // Whether any lane of a comparison is true (the block loops skip a candidate no lane reaches).
-inline bool any_lane(bool c) { return c; }
 inline bool any_lane(LaneMask c) {
 #if defined(__AVX__)
   return __builtin_ia32_movmskpd256((Lanes)c) != 0;

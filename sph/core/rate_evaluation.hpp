@@ -27,6 +27,8 @@ enum class LaneWidth { avx2, avx512 };
 // AVX-512 where the CPU has it (F, DQ, VL, BW, CD), else AVX2; the environment variable
 // COFLUME_SPH_LANES=avx2 forces AVX2.
 LaneWidth fastest_lane_width();
+// "AVX2" or "AVX-512": how the manifest and `flume check` name the lanes.
+inline const char* lane_width_name(LaneWidth w) { return w == LaneWidth::avx512 ? "AVX-512" : "AVX2"; }
 
 // What the rate passes need besides the particles: the chosen terms, built once from the setup.
 struct RateModel {
