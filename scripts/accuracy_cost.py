@@ -3,8 +3,10 @@
 
 Every point is one `flume run` process of the scene that scripts/lnec_scene.py writes for it, in
 STUDY/<point>/ (scene.yaml input, run/ the flume output, log.txt). A point's command is one shell line
-that does nothing when run/manifest.json says "completed" and otherwise clears run/ and starts again,
-so the study is resumable and points already done are skipped. The same lines go to
+that does nothing when run/manifest.json says "completed", resumes the run from its checkpoint when it
+has one and did not fail (`flume run --resume`: the same result as an uninterrupted run), and
+otherwise clears run/ and starts again, so the study is resumable, a stopped point loses at most the
+time since its last checkpoint (10 min of wall time by default), and points already done are skipped. The same lines go to
 STUDY/commands.txt and STUDY/slurm_array.sh (one array task per line), and `collect` reads the results
 the same way whichever ran them.
 
@@ -157,9 +159,12 @@ def point_command(study, p, flume, threads):
     d = os.path.join(study, p["name"])
     run = os.path.join(d, "run")
     q = shlex.quote
+    log = q(os.path.join(d, "log.txt"))
     return (f"grep -qs '\"status\": \"completed\"' {q(run)}/manifest.json || "
-            f"{{ rm -rf {q(run)} && {q(flume)} run {q(os.path.join(d, 'scene.yaml'))} --out {q(run)} "
-            f"--threads {threads} > {q(os.path.join(d, 'log.txt'))} 2>&1; }}")
+            f"{{ if [ -f {q(run)}/checkpoint.bin ] && ! grep -qs '\"status\": \"failed\"' {q(run)}/manifest.json; "
+            f"then {q(flume)} run --resume {q(run)} --threads {threads} >> {log} 2>&1; "
+            f"else rm -rf {q(run)} && {q(flume)} run {q(os.path.join(d, 'scene.yaml'))} --out {q(run)} "
+            f"--threads {threads} > {log} 2>&1; fi; }}")
 
 
 def plan(args):
@@ -203,6 +208,19 @@ def run(args):
         cmds = [c for c in cmds if c[0] in args.only]
     pending = list(cmds)
     active = []
+
+    def stop_all(signum, _frame):
+        # Each point runs in its own session (so a probe can stop its whole shell line); pass the stop
+        # on, so every flume writes its checkpoint and the next `run` resumes it.
+        for name, proc, _ in active:
+            os.killpg(proc.pid, signal.SIGTERM)
+        for name, proc, _ in active:
+            proc.wait()
+            print(f"stopped {name} (signal {signum}); `run` again resumes it from its checkpoint", flush=True)
+        sys.exit(128 + signum)
+
+    signal.signal(signal.SIGTERM, stop_all)
+    signal.signal(signal.SIGINT, stop_all)
     while pending or active:
         while pending and len(active) < args.jobs:
             name, c = pending.pop(0)
@@ -230,15 +248,25 @@ def parse_duration_s(s):
 
 
 def progress_lines(log_path):
-    """The (t_s, steps, wall_s) of every progress line of a point's log."""
+    """The (t_s, steps, wall_s, segment) of every progress line of a point's log.
+
+    A resumed run appends to the log and its progress lines count wall time from the resume: a line
+    whose wall time falls below the one before starts a new segment, and wall_s adds up the segments
+    before it (each to its last progress line, so up to one progress interval per stop is missed)."""
     out = []
+    offset, last, segment = 0.0, 0.0, 0
     if os.path.exists(log_path):
         with open(log_path) as f:
             for line in f:
                 m = PROGRESS_RE.search(line)
                 if m:
+                    wall = parse_duration_s(m.group(4))
+                    if wall < last:
+                        offset += last
+                        segment += 1
+                    last = wall
                     out.append({"t_s": float(m.group(1)), "steps": int(m.group(3)),
-                                "wall_s": parse_duration_s(m.group(4))})
+                                "wall_s": offset + wall, "segment": segment})
     return out
 
 
@@ -304,8 +332,10 @@ def collect_point(study, p):
             pr = lines[-1]
             # Rate between the first and last progress lines (leaves out the set-up), scaled by the
             # early/mean dt ratio of a completed run (the step shrinks once waves break).
-            if len(lines) >= 2 and lines[-1]["t_s"] > lines[0]["t_s"]:
-                rate = (lines[-1]["t_s"] - lines[0]["t_s"]) / (lines[-1]["wall_s"] - lines[0]["wall_s"])
+            # A resumed run's rate comes from its last segment (the one still running or last stopped).
+            seg = [x for x in lines if x["segment"] == pr["segment"]]
+            if len(seg) >= 2 and seg[-1]["t_s"] > seg[0]["t_s"]:
+                rate = (seg[-1]["t_s"] - seg[0]["t_s"]) / (seg[-1]["wall_s"] - seg[0]["wall_s"])
             else:
                 rate = pr["t_s"] / pr["wall_s"]
             ratio = early_dt_ratio(study)

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Self-test of scripts/accuracy_cost.py's study plan: every point of every base writes a scene that
 `flume check` accepts, the options change only the section they name, and the merge keeps a kernel's
-gradient correction while a density model replaces the base's, and the result store's merge rules (run: /usr/bin/python3
+gradient correction while a density model replaces the base's, the result store's merge rules, and a
+point's command skipping, resuming or restarting its run as its folder says (run: /usr/bin/python3
 scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
 import argparse
 import json
@@ -95,6 +96,50 @@ def store_rules():
           "a finest run without per-gauge heights gives NaN against it and the theory error still")
 
 
+def point_command_states():
+    """A point's shell line against a stand-in flume that logs its arguments: a completed run is left
+    alone, a stopped one with a checkpoint resumes, a failed or checkpoint-less one starts afresh."""
+    with tempfile.TemporaryDirectory() as tmp:
+        fake = os.path.join(tmp, "flume")
+        calls = os.path.join(tmp, "calls.txt")
+        with open(fake, "w") as f:
+            f.write(f"#!/bin/sh\necho \"$@\" >> {calls}\n")
+        os.chmod(fake, 0o755)
+        p = {"name": "res_H10"}
+        run = os.path.join(tmp, "res_H10", "run")
+        cmd = ac.point_command(tmp, p, fake, 2)
+
+        def state(status, checkpoint):
+            if os.path.exists(calls):
+                os.remove(calls)
+            subprocess.run(["rm", "-rf", run])
+            os.makedirs(run)
+            if status:
+                with open(os.path.join(run, "manifest.json"), "w") as f:
+                    json.dump({"status": status}, f, indent=2)
+            if checkpoint:
+                open(os.path.join(run, "checkpoint.bin"), "w").close()
+            subprocess.run(["bash", "-c", cmd], check=True)
+            return open(calls).read().split() if os.path.exists(calls) else []
+
+        check(state("completed", True) == [], "a completed point is skipped")
+        c = state("interrupted", True)
+        check(c[:3] == ["run", "--resume", run] and c[-2:] == ["--threads", "2"], f"an interrupted point resumes: {c}")
+        check(state("running", True)[:2] == ["run", "--resume"], "a killed (still 'running') point resumes")
+        c = state("failed", True)
+        check(c[:2] == ["run", os.path.join(tmp, "res_H10", "scene.yaml")] and not os.path.exists(run + "/checkpoint.bin"),
+              f"a failed point starts again in a cleared folder: {c}")
+        check(state("interrupted", False)[1].endswith("scene.yaml"), "a point without a checkpoint starts again")
+        # A resumed run's log: the wall time of its progress lines restarts; they add up in segments.
+        log = os.path.join(tmp, "log.txt")
+        with open(log, "w") as f:
+            for t, steps, wall in ((1.0, 100, "10s"), (2.0, 200, "20s"), (3.0, 300, "10s"), (5.0, 500, "1m00s")):
+                f.write(f"progress: t = {t} / 12 s ( 1.0 %)  steps {steps}  10 steps/s  1 M particle-steps/s  wall {wall}  ETA 1m\n")
+        lines = ac.progress_lines(log)
+        check([x["wall_s"] for x in lines] == [10.0, 20.0, 30.0, 80.0] and [x["segment"] for x in lines] == [0, 0, 1, 1],
+              f"progress lines of a resumed log add up: {lines}")
+
+
 def planned_scenes_pass_check(flume):
     with tempfile.TemporaryDirectory() as tmp:
         for base in sorted(ac.BASES):
@@ -122,6 +167,7 @@ def main():
     a = ap.parse_args()
     merge_rules()
     store_rules()
+    point_command_states()
     planned_scenes_pass_check(os.path.abspath(a.flume))
     if failures:
         print(f"{len(failures)} failure(s)")
