@@ -6,6 +6,7 @@
 //   sph_step_bench [--steps N] [--rounds R] [--length-m L] [--threads-list 1,2] [--walls NAME] [--time NAME]
 //                  [--viscosity NAME] [--kernel NAME] [--density NAME] [--monitors on|off] [--full-check-every N]
 //                  [--gradient-correction] [--hydrostatic-correction] [--wall-pressure-term]
+//                  [--pair-arithmetic double|float]
 //   default: 40 steps, L = 4.0 m (about 247k particles); --small: L = 0.5 m (about 31k).
 //   --rounds R: R rounds of N steps, each round running every thread count in turn on its own fluid;
 //   prints the median rate per thread count and the median of the per-round speed-ups.
@@ -145,11 +146,12 @@ int main(int argc, char** argv) {
     else if (arg == "--gradient-correction") physics.kernel.gradient_correction = true;
     else if (arg == "--hydrostatic-correction") physics.density.hydrostatic_correction = true;
     else if (arg == "--wall-pressure-term") physics.walls.pressure_term = true;
+    else if (arg == "--pair-arithmetic") physics.pair_arithmetic = next();
     else if (arg == "--help" || arg == "-h") {
       std::printf("sph_step_bench [--steps N] [--rounds R] [--length-m L | --small] [--threads-list 1,2] [--walls NAME]\n"
                   "  [--time NAME] [--viscosity NAME] [--kernel NAME] [--density NAME] [--monitors on|off]\n"
                   "  [--full-check-every N] [--gradient-correction] [--hydrostatic-correction]\n"
-                  "  [--wall-pressure-term]\n");
+                  "  [--wall-pressure-term] [--pair-arithmetic double|float]\n");
       return 0;
     }
     else { std::fprintf(stderr, "unknown argument %s (--help lists them)\n", arg.c_str()); return 2; }
@@ -230,10 +232,10 @@ int main(int argc, char** argv) {
   }
   const Fluid fluid(seed_tank(length_m, physics));
   std::printf("bytes per particle (particle arrays, cell lists, sort scratch): %.1f; physics: %s "
-              "%s %s %s; monitors %s\n",
+              "%s %s %s, %s pair arithmetic; monitors %s\n",
               static_cast<double>(fluid.memory_bytes()) / fluid.particles().size,
               physics.kernel.name.c_str(),
               physics.viscosity.name.c_str(), physics.time.name.c_str(),
-              physics.walls.name.c_str(), physics.monitors.enabled ? "on" : "off");
+              physics.walls.name.c_str(), physics.pair_arithmetic.c_str(), physics.monitors.enabled ? "on" : "off");
   return 0;
 }

@@ -214,6 +214,7 @@ std::vector<std::string> Fluid::active_physics() const {
   if (p.density.name == DeltaSph::kName && p.density.hydrostatic_correction)
     out.push_back("hydrostatic_correction=on");
   if (p.walls.name == RepulsiveWalls::kName && p.walls.pressure_term) out.push_back("wall_pressure_term=on");
+  if (p.pair_arithmetic != "double") out.push_back("pair_arithmetic=" + p.pair_arithmetic);
   if (p.walls.name == RepulsiveWalls::kName && p.walls.range_h_coef > 0.0)
   {
     char text[48];

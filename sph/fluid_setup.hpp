@@ -138,6 +138,9 @@ struct PhysicsConfig {
   // half second; a paddle gauge tared at t = 0 would carry that as a bias (docs/coupling.md).
   double settle_s = 0.0;
   int threads = 0;                       // OpenMP threads; 0 = what OpenMP chooses
+  // Precision of the pair arithmetic in the density and momentum sums: "double" (default) or
+  // "float" (eight float lanes, faster; positions stay double). sph/core/rate_evaluation.hpp.
+  std::string pair_arithmetic = "double";
 };
 
 struct FluidSetup {

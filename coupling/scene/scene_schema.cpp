@@ -215,7 +215,10 @@ Section<sph::PhysicsConfig> physics_section() {
             "let the built fluid settle this long with the paddle at rest and call that t = 0 (the "
             "paddle gauge is tared after it; sph::PhysicsConfig::settle_s)")
       .integer("threads", &PhysicsConfig::threads, 0, Bounds::closed(0, 1024),
-               "OpenMP threads (0: all cores)");
+               "OpenMP threads (0: all cores)")
+      .selector("pair_arithmetic", &PhysicsConfig::pair_arithmetic, {"double", "float"}, std::string("double"),
+                "precision of the density and momentum pair sums: double, or float (eight float lanes, "
+                "faster; positions and r_ab stay double; docs/performance_sph.md)");
 }
 
 Section<ProbeRequest> probe_section() {

@@ -30,13 +30,14 @@ namespace coflume::sph {
 // the arrays, which carry padding; their sums are never stored).
 template <class V>
 struct GathererBlock {
-  V x, z, u, w, rho, p_over_rho2;
+  PositionLanes<V> x, z;   // double whatever V is (sph/core/lanes.hpp)
+  V u, w, rho, p_over_rho2;
   V sps_xx{}, sps_xz{}, sps_zz{};
 };
 
 template <class V>
 [[gnu::always_inline]] inline GathererBlock<V> gatherer_block(const PairFields& f, std::uint32_t i0, bool sps) {
-  GathererBlock<V> a{lanes_from<V>(f.x + i0),   lanes_from<V>(f.z + i0),
+  GathererBlock<V> a{lanes_from<PositionLanes<V>>(f.x + i0), lanes_from<PositionLanes<V>>(f.z + i0),
                      lanes_from<V>(f.u + i0),   lanes_from<V>(f.w + i0),
                      lanes_from<V>(f.rho + i0), lanes_from<V>(f.p_over_rho2 + i0)};
   if (sps) {
@@ -63,7 +64,7 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
                               const DeltaSph& delta, DensityBlockSums<V>& s) {
   const V min_r = splat_of<V>(kernel.min_r_m());
   for (std::uint32_t j = b; j < e; ++j) {
-    const V dx = a.x - f.x[j], dz = a.z - f.z[j];
+    const V dx = narrow_to<V>(a.x - f.x[j]), dz = narrow_to<V>(a.z - f.z[j]);
     const V r2 = dx * dx + dz * dz;
     const auto in = r2 < support2;
     // A candidate outside every lane's support adds exact zeros (F = 0 below, every term carries F):
@@ -77,10 +78,10 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
     V inv, inv_s{};
     if constexpr (kDelta) {
       const V s2 = r2 + delta.eta2_m2;
-      inv_s = 1.0 / (r * rho_b * s2);
+      inv_s = reciprocal_of(r * rho_b * s2);
       inv = inv_s * s2;
     } else {
-      inv = 1.0 / (r * rho_b);
+      inv = reciprocal_of(r * rho_b);
     }
     const V F = select(in, kernel.grad_factor_at(r, inv * rho_b), V{});
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];
@@ -119,7 +120,7 @@ template <class K, class Visc, class V>
                                double support2, double h, double eta2, MomentumBlockSums<V>& s) {
   const V min_r = splat_of<V>(kernel.min_r_m());
   for (std::uint32_t j = b; j < e; ++j) {
-    const V dx = a.x - f.x[j], dz = a.z - f.z[j];
+    const V dx = narrow_to<V>(a.x - f.x[j]), dz = narrow_to<V>(a.z - f.z[j]);
     const V r2 = dx * dx + dz * dz;
     const auto in = r2 < support2;
     if (!any_lane(in)) continue;   // no lane reaches j: every term below would add exact zeros
@@ -127,7 +128,7 @@ template <class K, class Visc, class V>
     // One division for 1/r, 1/(r^2 + eta^2) and 1/(rho_a + rho_b): inv = 1/(r s t).
     const V r = max_of(sqrt_of(r2), min_r);
     const V s2 = r2 + eta2, t = a.rho + f.rho[j];
-    const V inv = 1.0 / (r * s2 * t);
+    const V inv = reciprocal_of(r * s2 * t);
     const V inv_s = inv * r * t;
     const V F = select(in, kernel.grad_factor_at(r, inv * s2 * t), V{});
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];

@@ -132,6 +132,9 @@ FluidState::FluidState(FluidSetup s)
   }
   if (phys.xsph.enabled) model.xsph = Xsph{phys.xsph.epsilon};
   model.gradient_correction = phys.kernel.gradient_correction;
+  if (phys.pair_arithmetic != "double" && phys.pair_arithmetic != "float")
+    throw std::invalid_argument("pair_arithmetic: expected 'double' or 'float', got '" + phys.pair_arithmetic + "'");
+  model.float_pairs = phys.pair_arithmetic == "float";
   terms = IntegrationTerms{phys.xsph.enabled, dynamic, rho0, model.threads};
 
   // Grid over the domain and every initial particle, cells of the kernel support.

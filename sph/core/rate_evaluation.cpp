@@ -279,7 +279,8 @@ void density_pass(const RateModel& m, const K& kernel, const NeighbourLists& lis
   const bool wide = m.lanes == LaneWidth::avx512;
 #pragma omp parallel for schedule(dynamic, 2) num_threads(m.threads)
   for (int col = 0; col < m.grid.columns; ++col) {
-    if (wide) density_column_avx512<K, kSps, kDelta, kCorrection>(c, col);
+    if (m.float_pairs) density_column<FloatLanes8, K, kSps, kDelta, kCorrection>(c, col);
+    else if (wide) density_column_avx512<K, kSps, kDelta, kCorrection>(c, col);
     else density_column<Lanes, K, kSps, kDelta, kCorrection>(c, col);
   }
 }
@@ -303,7 +304,8 @@ TimeStepLimits momentum_pass(const RateModel& m, const K& kernel, const Visc& vi
     reduction(min : dt_force, dt_sound)
   for (int col = 0; col < m.grid.columns; ++col) {
     DtLimits dt;
-    if (wide) momentum_column_avx512<K, Visc>(c, visc, col, dt);
+    if (m.float_pairs) momentum_column<FloatLanes8, K, Visc>(c, visc, col, dt);
+    else if (wide) momentum_column_avx512<K, Visc>(c, visc, col, dt);
     else momentum_column<Lanes, K, Visc>(c, visc, col, dt);
     dt_force = std::min(dt_force, dt.force_s);
     dt_sound = std::min(dt_sound, dt.sound_s);

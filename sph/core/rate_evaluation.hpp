@@ -46,6 +46,11 @@ struct RateModel {
   double gravity_m_s2 = 9.81;
   int threads = 1;
   LaneWidth lanes = LaneWidth::avx2;
+  // physics.pair_arithmetic float: the block loops' pair arithmetic in single precision, eight float
+  // lanes (AVX2, also on an AVX-512 CPU); positions and r_ab stay double until the difference, sums
+  // of a gatherer in float. Deterministic for any thread count like the double loops, but not
+  // bit-identical to them (docs/performance_sph.md).
+  bool float_pairs = false;
 };
 
 // The two limits of Monaghan & Kos (1999), eq. 4.12 there, over the fluid particles:

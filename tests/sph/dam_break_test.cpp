@@ -16,8 +16,10 @@ namespace {
 constexpr double kColumnWidth_m = 0.1;    // a
 constexpr double kD0_m = 0.005;           // 20 x 40 particles in the column
 
-FluidSetup dam_break_setup(int threads, const std::string& walls = "dynamic_boundary") {
+FluidSetup dam_break_setup(int threads, const std::string& walls = "dynamic_boundary",
+                           const std::string& pair_arithmetic = "double") {
   PhysicsConfig physics;
+  physics.pair_arithmetic = pair_arithmetic;
   physics.walls.name = walls;
   physics.walls.layers = walls == "dynamic_boundary" ? 3 : 1;
   physics.viscosity.name = "artificial_viscosity";   // the usual dam-break choice (alpha = 0.1)
@@ -111,6 +113,23 @@ TEST(DamBreak, OneAndTwoThreadsAreBitIdentical) {
     }
     EXPECT_TRUE(same_state(a, b)) << walls;
   }
+}
+
+// The float pair arithmetic keeps the gather form's determinism (one lane per gatherer, pairs added
+// in a fixed order), and follows the double run: after 300 steps of the collapse (the front moving
+// at about 1 m/s) the fronts differ by under a tenth of d0 while the states differ (the float lanes ran).
+TEST(DamBreak, FloatPairArithmeticIsBitIdenticalOnOneAndTwoThreadsAndFollowsTheDoubleFront) {
+  Fluid a(dam_break_setup(1, "dynamic_boundary", "float")), b(dam_break_setup(2, "dynamic_boundary", "float"));
+  Fluid d(dam_break_setup(1));
+  for (int s = 0; s < kSteps; ++s) {
+    a.step(a.stable_time_step());
+    b.step(b.stable_time_step());
+    d.step(d.stable_time_step());
+  }
+  EXPECT_TRUE(same_state(a, b));
+  EXPECT_FALSE(same_state(a, d)) << "the float lanes did not run";
+  std::printf("[dam break float pairs] front %.5f m (double %.5f m) after %d steps\n", front_x(a), front_x(d), kSteps);
+  EXPECT_LT(std::abs(front_x(a) - front_x(d)), 0.1 * kD0_m);
 }
 
 TEST(DamBreak, SaveAndRestoreContinueBitIdentically) {

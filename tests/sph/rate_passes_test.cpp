@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -84,7 +85,7 @@ BruteRates brute_force_rates(const FluidState& s) {
 // active) and particles jittered off the lattice (so the band cut meets every kind of offset).
 // With delta_sph, delta-SPH diffusion with its hydrostatic correction between fluid particles, and
 // densities stirred too (so the diffusion has something to act on).
-FluidState stirred_tank(LaneWidth lanes, bool delta_sph = false) {
+FluidState stirred_tank(LaneWidth lanes, bool delta_sph = false, bool float_pairs = false) {
   PhysicsConfig physics;
   physics.walls.name = "dynamic_boundary";
   physics.walls.layers = 3;
@@ -111,12 +112,25 @@ FluidState stirred_tank(LaneWidth lanes, bool delta_sph = false) {
     if (delta_sph) s.particles.rho[i] *= 1.0 + 0.01 * speed(rng);
   }
   s.model.lanes = lanes;
+  s.model.float_pairs = float_pairs;
   s.evaluate_rates_now();
   return s;
 }
 
-void expect_matches_brute_force(LaneWidth lanes, bool delta_sph = false) {
-  const FluidState s = stirred_tank(lanes, delta_sph);
+// The largest deviation from the brute force, relative to the scales below (what the float test
+// reports, so a change in its accuracy shows in the log).
+struct Deviation {
+  double drho = 0.0, a = 0.0;
+};
+
+// The passes store rates as float (relative 6e-8) and sum in another order, with 1/r from one shared
+// division: 1e-6 of the largest value leaves room for that and for nothing else (one missed
+// neighbour changes a sum by a good fraction of its scale).
+constexpr double kDoubleRelative = 1e-6;
+
+void expect_matches_brute_force(LaneWidth lanes, bool delta_sph = false, bool float_pairs = false,
+                                double kRelative = kDoubleRelative, Deviation* deviation = nullptr) {
+  const FluidState s = stirred_tank(lanes, delta_sph, float_pairs);
   ASSERT_EQ(s.model.delta_sph.has_value(), delta_sph);
   const BruteRates brute = brute_force_rates(s);
   ASSERT_GT(brute.ax.size(), 500u);
@@ -125,15 +139,16 @@ void expect_matches_brute_force(LaneWidth lanes, bool delta_sph = false) {
     drho_scale = std::max(drho_scale, std::abs(brute.drho[i]));
     a_scale = std::max({a_scale, std::abs(brute.ax[i]), std::abs(brute.az[i])});
   }
-  // The passes store rates as float (relative 6e-8) and sum in another order, with 1/r from one
-  // shared division: 1e-6 of the largest value leaves room for that and for nothing else (one
-  // missed neighbour changes a sum by a good fraction of its scale).
-  const double kRelative = 1e-6;
+  Deviation dev;
   for (std::size_t i = 0; i < brute.ax.size(); ++i) {
     EXPECT_NEAR(s.particles.drho[i], brute.drho[i], kRelative * drho_scale) << "particle " << i;
     EXPECT_NEAR(s.particles.ax[i], brute.ax[i], kRelative * a_scale) << "particle " << i;
     EXPECT_NEAR(s.particles.az[i], brute.az[i], kRelative * a_scale) << "particle " << i;
+    dev.drho = std::max(dev.drho, std::abs(s.particles.drho[i] - brute.drho[i]) / drho_scale);
+    dev.a = std::max({dev.a, std::abs(s.particles.ax[i] - brute.ax[i]) / a_scale,
+                      std::abs(s.particles.az[i] - brute.az[i]) / a_scale});
   }
+  if (deviation != nullptr) *deviation = dev;
 }
 
 TEST(RatePasses, FourLaneBlocksMatchBruteForcePairSums) {
@@ -154,6 +169,39 @@ TEST(RatePasses, FourLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
 TEST(RatePasses, EightLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
   if (fastest_lane_width() != LaneWidth::avx512) GTEST_SKIP() << "this CPU has no AVX-512";
   expect_matches_brute_force(LaneWidth::avx512, true);
+}
+
+// physics.pair_arithmetic float: eight float lanes with r_ab formed in double. Each pair term then
+// carries a relative rounding of a few float epsilons (6e-8 each, about ten operations) and the
+// pressure sums cancel in part; measured: 3e-7 to 7e-7 of the largest value (printed below, about
+// ten float epsilons). 5e-6 (80 epsilons) leaves room for another compiler's contractions and still
+// sits five orders of magnitude below one missed or extra neighbour.
+constexpr double kFloatRelative = 5e-6;
+
+TEST(RatePasses, FloatLaneBlocksMatchBruteForcePairSums) {
+  Deviation dev, double_dev;
+  expect_matches_brute_force(LaneWidth::avx2, false, true, kFloatRelative, &dev);
+  std::printf("float pairs: largest deviation %.2e (drho) and %.2e (acceleration) of the scale\n", dev.drho, dev.a);
+  // The float path must really run: the double loops would sit at the 1e-7 level.
+  expect_matches_brute_force(LaneWidth::avx2, false, false, kDoubleRelative, &double_dev);
+  EXPECT_GT(dev.a, 10.0 * double_dev.a) << "the float lanes did not run";
+}
+
+TEST(RatePasses, FloatLaneBlocksWithDeltaSphMatchBruteForcePairSums) {
+  Deviation dev;
+  expect_matches_brute_force(LaneWidth::avx2, true, true, kFloatRelative, &dev);
+  std::printf("float pairs with delta-SPH: largest deviation %.2e (drho) and %.2e (acceleration)\n", dev.drho, dev.a);
+}
+
+// The float lanes are chosen over the CPU's double width: on an AVX-512 CPU they are the same eight
+// float lanes, so the result does not depend on lanes.
+TEST(RatePasses, FloatLaneBlocksDoNotDependOnTheDoubleLaneWidth) {
+  if (fastest_lane_width() != LaneWidth::avx512) GTEST_SKIP() << "this CPU has no AVX-512";
+  const FluidState a = stirred_tank(LaneWidth::avx2, true, true), b = stirred_tank(LaneWidth::avx512, true, true);
+  for (std::size_t i = 0; i < a.particles.fluid_count; ++i) {
+    ASSERT_EQ(a.particles.ax[i], b.particles.ax[i]) << "particle " << i;
+    ASSERT_EQ(a.particles.drho[i], b.particles.drho[i]) << "particle " << i;
+  }
 }
 
 TEST(BandCursor, WalkedBoundsEqualBisectionOnASortedColumn) {

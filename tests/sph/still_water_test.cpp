@@ -220,6 +220,18 @@ TEST(StillWater, RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Perc
   expect_hydrostatic(r);
 }
 
+// The same physics with the pair arithmetic in float (physics.pair_arithmetic, eight float lanes):
+// the hydrostatic state must hold to the same 2 % and the same drift and decay checks.
+TEST(StillWater, FloatPairArithmeticKeepsRepulsiveWallsWithPressureTermWithin2Percent) {
+  PhysicsConfig physics = still_water_physics("repulsive_walls", Corrections{true, true});
+  physics.walls.pressure_term = true;
+  physics.pair_arithmetic = "float";
+  const StillWaterResult r =
+      run_still_water_built(physics, 2.0, "repulsive_walls +pressure_term +kgc +hydrostatic, float pairs");
+  EXPECT_LT(r.max_probe_pressure_error, kPressureTarget);
+  expect_hydrostatic(r);
+}
+
 }  // namespace
 }  // namespace coflume::sph
 
