@@ -22,8 +22,8 @@ opt_wendland_h16, opt_quadratic_h13, opt_wendland_h16_hardened, opt_kgc_hardened
 opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the baseline is res_H<options-h>).
 With `--base repulsive_corrected` (or repulsive_corrected_cubic, dynamic_corrected) the resolution points run that physics instead
 of the seed's, and the options are the sweep opt_continuity, opt_shepard_all, opt_shepard_near,
-opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, each one section changed from
-the base; use one study folder per base.
+opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_float_pairs (the pair
+arithmetic in float), each one section changed from the base; use one study folder per base.
 A point that has not completed (interrupted, or still running) is reported with the throughput of its
 last progress line and an extrapolated cost.
 """
@@ -103,6 +103,8 @@ SWEEP_OPTIONS = {
     "opt_artificial": OPTIONS["opt_artificial"],
     "opt_laminar": OPTIONS["opt_laminar"],
     "opt_symplectic": OPTIONS["opt_symplectic"],
+    # Not physics but arithmetic: the pair sums in eight float lanes (physics.pair_arithmetic).
+    "opt_float_pairs": {"pair_arithmetic": "float"},
 }
 
 
