@@ -31,11 +31,16 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   }
   s.threads = threads > 0 ? threads : omp_get_max_threads();
   setup.physics.threads = s.threads;
+  // The summary needs the built state only: a Fluid built with physics.settle_s would step that long
+  // first (1 s of a 44k-particle scene took over 10 min on a loaded machine), so check builds it
+  // unsettled and counts the settling in the estimate instead.
+  const double settle_s = setup.physics.settle_s;
+  setup.physics.settle_s = 0.0;
   sph::Fluid fluid(std::move(setup));
   s.active_physics = fluid.active_physics();
   s.smoothing_length_m = fluid.smoothing_length_m();
   s.initial_dt_s = fluid.stable_time_step();
-  s.estimated_steps = scene.end_time_s / s.initial_dt_s;
+  s.estimated_steps = (scene.end_time_s + settle_s) / s.initial_dt_s;
   s.memory_bytes = fluid.memory_bytes();
   const sph::LaneWidth lanes = sph::fastest_lane_width();
   const bool avx512 = lanes == sph::LaneWidth::avx512;

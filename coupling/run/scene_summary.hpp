@@ -15,7 +15,7 @@ struct SceneSummary {
   std::vector<std::string> active_physics;
   double smoothing_length_m = 0.0;
   double initial_dt_s = 0.0;          // Monaghan & Kos step of the initial state
-  double estimated_steps = 0.0;       // end_time / initial dt
+  double estimated_steps = 0.0;       // (physics.settle_s + end_time) / initial dt
   std::size_t memory_bytes = 0;       // the solver's own count, after construction
   int threads = 1;
   double estimated_wall_s = 0.0;      // estimated_steps at the throughput below

@@ -140,5 +140,19 @@ TEST(SceneSummary, RunTimeEstimateComesFromTimedStepsOfTheSceneItself) {
   EXPECT_NE(format_summary(tiny, untimed).find("not timed here"), std::string::npos);
 }
 
+// physics.settle_s is stepped by the Fluid's constructor; check must not run it (a 1 s settle of a
+// 44k-particle scene took over 10 min). Here 60 s of settling (the bound's largest) would be about
+// 250,000 steps of the tiny scene, beyond the test's time limit: the summary builds the fluid
+// unsettled, and its step estimate counts the settle: (settle + end time) / dt.
+TEST(SceneSummary, CheckDoesNotRunTheSettlingAndCountsItInTheEstimate) {
+  const scene::Scene tiny = scene::load_scene(kTiny);
+  scene::Scene settled = tiny;
+  settled.physics.settle_s = 60.0;
+  const SceneSummary plain = summarise_scene(tiny, 1, TimingBudget{.wall_s = 0.0, .max_steps = 0});
+  const SceneSummary s = summarise_scene(settled, 1, TimingBudget{.wall_s = 0.0, .max_steps = 0});
+  EXPECT_EQ(s.initial_dt_s, plain.initial_dt_s);   // the same built, unsettled state
+  EXPECT_NEAR(s.estimated_steps, (60.0 + tiny.end_time_s) / s.initial_dt_s, 1e-9 * s.estimated_steps);
+}
+
 }  // namespace
 }  // namespace coflume::run
