@@ -741,7 +741,10 @@ def write_doc(path, results, finest, figs, study, store=None):
                          + ", ".join(f"{d['name']} W2-W6 {w2_w6(d)} %" for d in done) + ")")
         L.append("")
     L.append(f"Study folder at collection: `{study}`; `commands.txt` and `slurm_array.sh` there hold the same command "
-             "per point (a stored point names the folder it ran in, `study` in the store).\n")
+             "per point (a stored point names the folder it ran in, `study` in the store). A point's command skips a "
+             "completed run, resumes a stopped one from its checkpoint (`flume run --resume`; `run` passes SIGINT/SIGTERM "
+             "on so every point writes one) and starts a failed one afresh, so a multi-hour point can span sessions or "
+             "Slurm time limits.\n")
     with open(path, "w") as f:
         f.write("\n".join(L))
 
