@@ -7,6 +7,8 @@
 // (one particle, four neighbours per lane block, sph/core/pair_sums.hpp), the loop has no masked
 // tail per range and no horizontal sum per range, and the z band is cut once per block of gatherers
 // (sph/core/band_cursor.hpp) instead of twice per particle and column by bisection.
+// V is the lane type: four or eight doubles, or eight floats (FloatLanes8, pair_arithmetic float),
+// for which r_ab is formed from the double positions and rounded (narrow_to, sph/core/lanes.hpp).
 // Each term's evaluator is a template parameter and inlines into the loop: no indirect call per pair.
 // The loops are always inlined: the AVX-512 column functions (sph/core/rate_evaluation.cpp) must get
 // them as 512-bit code, not call an out-of-line copy built for AVX2.

@@ -6,7 +6,8 @@
 // docs/performance_sph.md). In the per-particle loops (sph/core/pair_sums.hpp) lane k of a block sums
 // the neighbours j = b + 4m + k and the lanes are added in a fixed order; in the block loops
 // (sph/core/block_sums.hpp) a lane is one gatherer. Either way every sum is reproducible whatever
-// the thread count. Eight-lane forms for AVX-512 follow below.
+// the thread count. Eight-lane forms for AVX-512 follow below, and eight float lanes (FloatLanes8)
+// for physics.pair_arithmetic float.
 
 #include <cmath>
 #include <cstdint>
