@@ -161,6 +161,14 @@ double stokes_second_order_elevation_m(double x, double t, double omega, double 
   return 0.5 * height * std::cos(theta) + stokes_second_harmonic_amplitude_m(k, depth, height) * std::cos(2.0 * theta);
 }
 
+double standing_wave_mean_level_m(double x, double k, double depth, double amplitude) {
+  require_positive(k, "wave_number_per_m");
+  require_positive(depth, "depth_m");
+  // <cos^2> and <sin^2> terms: (A^2 omega^2 / 4g) (cos^2 kx - coth^2(kh) sin^2 kx); the cos 2kx part is
+  // (A^2 k / 8)(tanh kh + coth kh) = (A^2 k / 4) coth 2kh.
+  return 0.25 * amplitude * amplitude * k / std::tanh(2.0 * std::min(k * depth, 350.0)) * std::cos(2.0 * k * x);
+}
+
 RegularWaveTheory regular_wave_theory(double period_s, double depth_m, double height_m, int mode_count,
                                       double gravity) {
   require_positive(period_s, "period_s");

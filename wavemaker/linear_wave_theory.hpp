@@ -64,6 +64,14 @@ double stokes_second_harmonic_amplitude_m(double wave_number_per_m, double depth
 double stokes_second_order_elevation_m(double x_m, double t_s, double omega_rad_per_s,
                                        double wave_number_per_m, double depth_m, double height_m);
 
+// Second-order mean water level of a linear standing wave eta = A cos(kx) cos(omega t) (x from an
+// antinode, e.g. a reflecting wall; A = 2a for incident and reflected waves of amplitude a): the
+// surface Bernoulli condition averaged over a period, g eta_mean = -<|grad phi|^2>/2 - <eta phi_zt>
+// at z = 0, gives (A^2 k / 4) coth(2kh) cos(2kx), up to a constant that keeps the volume (left out) [m].
+// What an absorbing paddle's gauge reads as a bias in the semi-infinite flume (docs/coupling.md).
+double standing_wave_mean_level_m(double x_from_antinode_m, double wave_number_per_m, double depth_m,
+                                  double amplitude_m);
+
 // Everything `flume theory` prints for one regular wave.
 struct RegularWaveTheory {
   double period_s, depth_m, height_m, gravity_m_per_s2;

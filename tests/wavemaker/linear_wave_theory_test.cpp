@@ -146,6 +146,42 @@ TEST(ReflectionCoefficient, IdealGainAbsorbsCompletelyAndPassivityBound) {
   }
 }
 
+// The standing wave's mean level against a brute-force average of the surface Bernoulli terms of the
+// linear potential phi = (g A / omega) cosh k(z + h) / cosh kh cos kx sin(omega t): u, w and phi_zt by
+// central differences of phi (not the closed forms), averaged over a period on 400 points. The formula
+// leaves the constant out, so differences between positions are compared. Finite differences of step
+// 1e-4 / k leave about 1e-8 of the scale; 1e-6 of (A^2 k/4) coth 2kh is the bound.
+TEST(LinearWaveTheory, StandingWaveMeanLevelMatchesTheAveragedBernoulliTerms) {
+  for (const double kh : {0.3, 1.0104, 3.0}) {
+    const double depth = 0.325, k = kh / depth, omega = angular_frequency_rad_per_s(k, depth, g), A = 0.1;
+    const auto phi = [&](double x, double z, double t) {
+      return g * A / omega * std::cosh(k * (z + depth)) / std::cosh(kh) * std::cos(k * x) * std::sin(omega * t);
+    };
+    const double d = 1e-4 / k, dt = 1e-4 / omega;
+    const auto averaged_bernoulli = [&](double x) {
+      const int n = 400;
+      double sum = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double t = 2.0 * kPi / omega * i / n;
+        const double u = (phi(x + d, 0.0, t) - phi(x - d, 0.0, t)) / (2.0 * d);
+        const double w = (phi(x, d, t) - phi(x, -d, t)) / (2.0 * d);
+        const double eta = -(phi(x, 0.0, t + dt) - phi(x, 0.0, t - dt)) / (2.0 * dt) / g;
+        const double phi_zt = (phi(x, d, t + dt) - phi(x, -d, t + dt) - phi(x, d, t - dt) + phi(x, -d, t - dt)) /
+                              (4.0 * d * dt);
+        sum += (-0.5 * (u * u + w * w) - eta * phi_zt) / g;
+      }
+      return sum / n;
+    };
+    const double scale = 0.25 * A * A * k / std::tanh(2.0 * kh);
+    const double x0 = 0.37 / k;
+    for (const double x : {0.0, 0.5 / k, 1.3 / k, 2.9 / k}) {
+      const double brute = averaged_bernoulli(x) - averaged_bernoulli(x0);
+      const double formula = standing_wave_mean_level_m(x, k, depth, A) - standing_wave_mean_level_m(x0, k, depth, A);
+      EXPECT_NEAR(formula, brute, 1e-6 * scale) << "kh " << kh << ", kx " << k * x;
+    }
+  }
+}
+
 TEST(SecondOrderPiston, MadsenCorrectionLimits) {
   // Deep water: 3 cosh/sinh^3 -> 0 and c0 -> 2, so X2 -> -H^2/(32 h).
   EXPECT_NEAR(madsen_second_order_paddle_amplitude_m(30.0, 1.0, 0.1), -0.01 / 32.0, 1e-12);
