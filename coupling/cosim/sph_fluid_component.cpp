@@ -36,13 +36,13 @@ double gauge_reading(const sph::PaddleSurfaceElevationSpec& gauge, const sph::Fl
 
 SphFluidComponentResult make_sph_fluid_component(
     sph::FluidSetup setup, std::optional<sph::PaddleSurfaceElevationSpec> paddle_gauge,
-    double paddle_rest_x_m, bool tare) {
+    double paddle_rest_x_m, bool tare, std::optional<double> known_tare_m) {
   sph::Fluid fluid(std::move(setup));
   std::vector<FluidOutput<sph::Fluid>> outputs;
   double tare_m = 0.0;
   if (paddle_gauge) {
     sph::validate(*paddle_gauge);
-    if (tare) tare_m = gauge_reading(*paddle_gauge, fluid, paddle_rest_x_m);  // still water, X = 0
+    if (tare) tare_m = known_tare_m ? *known_tare_m : gauge_reading(*paddle_gauge, fluid, paddle_rest_x_m);  // still water, X = 0
     outputs.push_back({"eta_paddle_m", "m",
                        [gauge = *paddle_gauge, paddle_rest_x_m, tare_m](const sph::Fluid& f) {
                          return gauge_reading(gauge, f, paddle_rest_x_m) - tare_m;

@@ -25,10 +25,12 @@ struct SphFluidComponentResult {
   double paddle_gauge_tare_m = 0.0;  // subtracted from eta_paddle_m (0 when not tared)
 };
 
-// `paddle_gauge`: the gauge that feeds the controller (none: no output).
+// `paddle_gauge`: the gauge that feeds the controller (none: no output). `tare`: zero it on the built
+// (settled) still water; `known_tare_m`: use this tare instead of reading one (a resumed run, whose
+// fluid is restored from a checkpoint, keeps the tare its first start measured).
 SphFluidComponentResult make_sph_fluid_component(
     sph::FluidSetup setup, std::optional<sph::PaddleSurfaceElevationSpec> paddle_gauge,
-    double paddle_rest_x_m, bool tare);
+    double paddle_rest_x_m, bool tare, std::optional<double> known_tare_m = std::nullopt);
 
 // A probe context over the fluid's current state (borrows the fluid; valid until its next step).
 sph::ProbeContext probe_context(const sph::Fluid& fluid, double paddle_rest_x_m);

@@ -29,13 +29,19 @@ std::optional<sph::PaddleSurfaceElevationSpec> paddle_gauge(const std::vector<sp
 
 class SphSide final : public FluidSide {
  public:
-  SphSide(const scene::Scene& scene, int threads)
+  SphSide(const scene::Scene& scene, int threads, const std::optional<FluidResume>& resume)
       : probes_(scene::probe_specs(scene)), rest_x_m_(scene.geometry.paddle.rest_x_m) {
     sph::FluidSetup setup = scene::build_fluid_setup(scene);
     if (threads > 0) setup.physics.threads = threads;
     particles_ = setup.particles.size();
+    const bool tare = scene.coupling.tare_paddle_gauge && paddle_gauge(probes_).has_value();
+    // A resume restores the settled state from its checkpoint: settle only when the tare must be
+    // measured again (a manifest from before the tare was recorded).
+    const bool skip_settle = resume && (!tare || resume->paddle_gauge_tare_m.has_value());
+    if (skip_settle) setup.physics.settle_s = 0.0;
     made_ = cosim::make_sph_fluid_component(std::move(setup), paddle_gauge(probes_), rest_x_m_,
-                                            scene.coupling.tare_paddle_gauge);
+                                            scene.coupling.tare_paddle_gauge,
+                                            skip_settle && tare ? resume->paddle_gauge_tare_m : std::nullopt);
     fluid_ = made_.component.get();
     const sph::ProbeContext context = cosim::probe_context(fluid_->fluid(), rest_x_m_);
     for (const auto& p : probes_) sph::validate(p, context);
@@ -167,9 +173,10 @@ class LinearSide final : public FluidSide {
 
 }  // namespace
 
-std::unique_ptr<FluidSide> make_fluid_side(const scene::Scene& scene, int threads) {
+std::unique_ptr<FluidSide> make_fluid_side(const scene::Scene& scene, int threads,
+                                           std::optional<FluidResume> resume) {
   if (scene.fluid == "linear") return std::make_unique<LinearSide>(scene);
-  return std::make_unique<SphSide>(scene, threads);
+  return std::make_unique<SphSide>(scene, threads, resume);
 }
 
 }  // namespace coflume::run

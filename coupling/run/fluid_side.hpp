@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,7 +44,15 @@ class FluidSide {
   virtual std::size_t size() const = 0;
 };
 
+// What a resumed run knows about its fluid: the paddle gauge's tare its first start measured (the
+// manifest's paddle_gauge_tare_m). With it the SPH fluid is built without its physics.settle_s (the
+// checkpoint holds the settled state, and settling again only cost time: minutes for a large scene).
+struct FluidResume {
+  std::optional<double> paddle_gauge_tare_m;
+};
+
 // Builds the fluid a scene asks for; throws SceneError for a bad setup (before anything is written).
-std::unique_ptr<FluidSide> make_fluid_side(const scene::Scene& scene, int threads);
+std::unique_ptr<FluidSide> make_fluid_side(const scene::Scene& scene, int threads,
+                                           std::optional<FluidResume> resume = std::nullopt);
 
 }  // namespace coflume::run

@@ -314,7 +314,9 @@ RunResult resume_run(const RunOptions& options) {
   for (const auto& [k, v] : options.monitor_overrides) monitors[k] = v;
   const scene::Scene scene = scene::load_scene_text_with_monitors(
       text, meta.at("scene_source_file").get<std::string>(), {monitors.begin(), monitors.end()});
-  std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads);
+  FluidResume resume;
+  if (manifest.contains("paddle_gauge_tare_m")) resume.paddle_gauge_tare_m = manifest["paddle_gauge_tare_m"].get<double>();
+  std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads, resume);
 
   manifest["status"] = "running";
   for (const char* stale : {"signal", "stopped_at_s", "error", "failed_at_s", "last_good"}) manifest.erase(stale);

@@ -130,6 +130,39 @@ TEST(RunResume, StoppedTwiceAndResumedOnTwoThreadsIsBitIdenticalToAStraightRun) 
   expect_identical_outputs(root / "straight", out);
 }
 
+// A scene with physics.settle_s: the resume restores the settled state from the checkpoint and takes
+// the paddle gauge's tare from the manifest instead of settling again (the Fluid constructor would
+// step the whole settle once more), and still matches the straight run bit for bit.
+TEST(RunResume, SettledSceneResumesWithoutSettlingAgainAndMatchesAStraightRun) {
+  const fs::path root = fresh_dir("settle_resume");
+  std::string text = read_bytes(paddle_flume_scene(root, 0.2, 0.04));
+  text = std::regex_replace(text, std::regex("physics:\n"), "physics:\n  settle_s: 0.1\n");
+  ASSERT_NE(text.find("settle_s: 0.1"), std::string::npos);
+  std::ofstream(root / "settled.yaml") << text;
+  const scene::Scene scene = scene::load_scene((root / "settled.yaml").string());
+  const RunResult straight = run_scene(scene, {.out_dir = root / "straight", .threads = 1, .quiet = true});
+  ASSERT_EQ(straight.status, RunStatus::completed);
+  const fs::path out = root / "chopped";
+  const RunResult first = run_scene(scene, {.out_dir = out, .threads = 1, .quiet = true, .stop_after_steps = 150});
+  ASSERT_EQ(first.status, RunStatus::stopped);
+  const double tare = manifest_of(out)["paddle_gauge_tare_m"].get<double>();
+  EXPECT_NE(tare, 0.0);   // the tare was measured on the settled state
+  // The resume really takes the manifest's tare (rather than settling and measuring again): a copy
+  // whose manifest says 1 mm more records a paddle gauge 1 mm lower after the resume.
+  const fs::path altered = root / "altered";
+  fs::copy(out, altered, fs::copy_options::recursive);
+  json m = manifest_of(altered);
+  m["paddle_gauge_tare_m"] = tare + 0.001;
+  std::ofstream(altered / "manifest.json") << m.dump(2);
+  ASSERT_EQ(resume_run({.out_dir = altered, .threads = 1, .quiet = true}).status, RunStatus::completed);
+  EXPECT_NE(read_bytes(altered / "exchange.csv"), read_bytes(root / "straight" / "exchange.csv"));
+  const RunResult last = resume_run({.out_dir = out, .threads = 1, .quiet = true});
+  EXPECT_EQ(last.status, RunStatus::completed);
+  EXPECT_EQ(last.steps, straight.steps);
+  EXPECT_EQ(manifest_of(out)["paddle_gauge_tare_m"].get<double>(), tare);
+  expect_identical_outputs(root / "straight", out);
+}
+
 TEST(RunResume, LinearSurrogateRunResumesBitIdentically) {
   const fs::path root = fresh_dir("linear");
   std::string text = read_bytes(fs::path(COFLUME_SOURCE_DIR) / "cases/semi_infinite_flume/linear.yaml");
