@@ -41,7 +41,7 @@ class SphSide final : public FluidSide {
     if (skip_settle) setup.physics.settle_s = 0.0;
     made_ = cosim::make_sph_fluid_component(std::move(setup), paddle_gauge(probes_), rest_x_m_,
                                             scene.coupling.tare_paddle_gauge,
-                                            skip_settle && tare ? resume->paddle_gauge_tare_m : std::nullopt);
+                                            skip_settle ? resume->paddle_gauge_tare_m : std::nullopt);
     fluid_ = made_.component.get();
     const sph::ProbeContext context = cosim::probe_context(fluid_->fluid(), rest_x_m_);
     for (const auto& p : probes_) sph::validate(p, context);

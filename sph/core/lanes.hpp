@@ -65,9 +65,7 @@ COFLUME_FLOAT_LANES_OP(*)
 COFLUME_FLOAT_LANES_OP(/)
 #undef COFLUME_FLOAT_LANES_OP
 inline FloatLanes8 operator-(FloatLanes8 a) { return FloatLanes8(-a.v); }
-inline FloatMask8 operator<(FloatLanes8 a, FloatLanes8 b) { return a.v < b.v; }
 inline FloatMask8 operator<(FloatLanes8 a, double b) { return a.v < static_cast<float>(b); }
-inline FloatMask8 operator>(FloatLanes8 a, FloatLanes8 b) { return a.v > b.v; }
 
 // The same for any lane type V (the block loops, sph/core/block_sums.hpp, are written once for any
 // width and precision).
