@@ -16,6 +16,7 @@
 #include <Eigen/Dense>
 
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct AbsorptionConfig {
   std::vector<double> user_denominator;
   // Append the gauge-distance delay compensation (first-order Pade of x_g/sqrt(g h)). Default false.
   bool compensate_gauge_distance = false;
+  // Second-order mean-level compensation (mean_level_compensation.hpp): design period T [s] whose
+  // wavenumber sets the coefficient 2 k coth(2kh); 0 (default) = off; bounds >= 0.
+  double mean_level_period_s = 0.0;
+  // Its low-pass time constant [s]; NaN (default) = mean_level_period_s / 2; bounds > 0.
+  double mean_level_time_constant_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A gain and a first-order Pade delay appended to a filter: G -> gain G (1 - s T/2)/(1 + s T/2), an

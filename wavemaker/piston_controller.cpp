@@ -49,8 +49,11 @@ PistonController::PistonController(const PistonControllerConfig& config)
       drift_(config.drift),
       filter_(config.absorption, config.depth_m, config.gauge_distance_m, config.gravity_m_per_s2,
               drift_.fold_correction()),
-      nf_(filter_.state_count()) {
-  y_.assign(static_cast<std::size_t>(nf_ + 1 + drift_.state_count()), 0.0);
+      mean_level_(config.absorption.mean_level_period_s, config.absorption.mean_level_time_constant_s, config.depth_m,
+                  config.gravity_m_per_s2),
+      nf_(filter_.state_count()),
+      mean_level_index_(nf_ + 1 + drift_.state_count()) {
+  y_.assign(static_cast<std::size_t>(mean_level_index_ + mean_level_.state_count()), 0.0);
   solver_ = std::make_unique<OdeIntegrator>(
       static_cast<int>(y_.size()), [this](double t, const double* y, double* dy) { rhs(t, y, dy); }, config.solver);
   const PaddleTarget p0 = signal_->at(0.0);
@@ -70,12 +73,23 @@ void PistonController::set_measured_elevation_m(double eta_m) {
 
 double PistonController::correction_position_m() const { return y_[static_cast<std::size_t>(nf_)]; }
 
+double PistonController::mean_level_estimate_m() const {
+  return mean_level_.active() ? y_[static_cast<std::size_t>(mean_level_index_)] : 0.0;
+}
+
 long PistonController::last_rhs_evaluations() const { return solver_->last_rhs_evaluations(); }
 
 const OdeStepStatistics& PistonController::last_solver_statistics() const { return solver_->last_statistics(); }
 
 void PistonController::rhs(double t, const double* y, double* dy) const {
-  const double uc = filter_.derivative(y, held_error_m_, dy);
+  // The absorber sees eta_t - (eta_m - b): the estimated second-order mean level b taken off.
+  double error = held_error_m_;
+  if (mean_level_.active()) {
+    const double b = y[mean_level_index_];
+    error += b;
+    dy[mean_level_index_] = mean_level_.derivative(b, held_target_m_, held_target_m_ - held_error_m_);
+  }
+  const double uc = filter_.derivative(y, error, dy);
   const double xc = y[nf_];
   const double* yd = y + nf_ + 1;
   dy[nf_] = uc - drift_.restoring_velocity(xc, yd) + drift_.return_velocity(event_, t);
@@ -88,7 +102,8 @@ void PistonController::do_step(double t, double h) {
     throw std::invalid_argument("wavemaker: do_step at t_s = " + std::to_string(t) + " but the controller is at " +
                                 std::to_string(time_s_));
   // Explicit coupling: the error of time t is held over the step.
-  held_error_m_ = signal_->at(t).elevation_at_gauge_m - measured_m_;
+  held_target_m_ = signal_->at(t).elevation_at_gauge_m;
+  held_error_m_ = held_target_m_ - measured_m_;
   const double t_end = t + h;
   solver_->advance(t, t_end, y_.data());
   if (drift_.return_finished(event_, t_end)) event_.active = false;
@@ -168,6 +183,7 @@ std::vector<std::byte> PistonController::get_state() const {
   for (double v : y_) put(out, v);
   put(out, measured_m_);
   put(out, held_error_m_);
+  if (mean_level_.active()) put(out, held_target_m_);  // the layout follows the configuration, as y_ does
   put(out, position_m_);
   put(out, velocity_m_per_s_);
   put(out, target_elevation_m_);
@@ -200,12 +216,15 @@ void PistonController::set_state(std::span<const std::byte> in) {
   double meas, held, pos, vel, tgt, lp, lv, es, eo;
   std::uint8_t ea, sa, aa;
   long ss, as;
-  get(in, meas); get(in, held); get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
+  double held_target = 0.0;
+  get(in, meas); get(in, held);
+  if (mean_level_.active()) get(in, held_target);
+  get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
   get(in, ea); get(in, es); get(in, eo); get(in, sa); get(in, aa); get(in, ss); get(in, as);
   if (!in.empty()) throw std::invalid_argument("wavemaker: controller state bytes are longer than expected");
   time_s_ = t;
   std::copy(y.begin(), y.end(), y_.begin());
-  measured_m_ = meas; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
+  measured_m_ = meas; held_error_m_ = held; held_target_m_ = held_target; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
   last_position_ = lp; last_velocity_ = lv;
   event_ = {ea != 0, es, eo};
   stroke_active_ = sa != 0; accel_active_ = aa != 0;

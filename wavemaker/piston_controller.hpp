@@ -10,6 +10,8 @@
 //   output  target_elevation_m      eta_t at the gauge [m] (what the generated wave alone gives)
 // Per communication step [t, t + h] the controller holds the inputs of time t (explicit coupling):
 //   e = eta_t(t) - eta_m(t),   q' = A q + B e,   U_c = C q + D e              (absorption filter)
+//   (with the mean-level compensation e + b, b' = (2k coth(2kh) eta_t (eta_m - eta_t) - b)/tau:
+//   mean_level_compensation.hpp)
 //   X_c' = U_c - r(X_c, Y) + v_return(t),  Y' = X_c                            (drift correction)
 //   X = X_target(t) + X_c,  U = U_target(t) + X_c'                              (outputs at t + h)
 // then applies the acceleration and stroke limits, recording a warning when one begins to bite.
@@ -26,6 +28,7 @@
 #include "wavemaker/drift_correction.hpp"
 #include "wavemaker/generation_signal.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
+#include "wavemaker/mean_level_compensation.hpp"
 #include "wavemaker/ode_integrator.hpp"
 
 #include <complex>
@@ -87,6 +90,8 @@ class PistonController {
   double target_elevation_m() const { return target_elevation_m_; }
   // Absorption part of the paddle position, X - X_target [m].
   double correction_position_m() const;
+  // The estimated second-order mean level b at the gauge [m] (0 when the compensation is off).
+  double mean_level_estimate_m() const;
 
   // Complete dynamic state as bytes (checkpoints, rollback).
   std::vector<std::byte> get_state() const;
@@ -108,6 +113,7 @@ class PistonController {
   const PistonControllerConfig& config() const { return config_; }
   const AbsorptionFilter& filter() const { return filter_; }
   const DriftCorrection& drift() const { return drift_; }
+  const MeanLevelEstimator& mean_level() const { return mean_level_; }
   const GenerationSignal& signal() const { return *signal_; }
   int ode_state_count() const { return static_cast<int>(y_.size()); }
   long last_rhs_evaluations() const;
@@ -123,13 +129,16 @@ class PistonController {
   std::unique_ptr<GenerationSignal> signal_;
   DriftCorrection drift_;       // before filter_: the filter takes the drift loop's fold
   AbsorptionFilter filter_;
-  int nf_;                      // filter states; y_ = [q (nf_), X_c, drift states]
+  MeanLevelEstimator mean_level_;
+  int nf_;                      // filter states; y_ = [q (nf_), X_c, drift states, b (if on)]
+  int mean_level_index_;
   std::vector<double> y_;
   std::unique_ptr<OdeIntegrator> solver_;
   // Dynamic state (serialised).
   double time_s_ = 0.0;
   double measured_m_ = 0.0;
   double held_error_m_ = 0.0;
+  double held_target_m_ = 0.0;
   double position_m_ = 0.0, velocity_m_per_s_ = 0.0, target_elevation_m_ = 0.0;
   double last_position_ = 0.0, last_velocity_ = 0.0;  // outputs after the limits, previous step
   ReturnEvent event_;

@@ -298,6 +298,16 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                  "D(s~) coefficients, ascending powers", {"user_rational"})
           .flag("compensate_gauge_distance", &wavemaker::AbsorptionConfig::compensate_gauge_distance,
                 false, "append a first-order Pade delay compensation of the gauge distance",
+                {"shallow_water_gain", "rational_fit", "user_rational"})
+          .real("mean_level_period_s", &wavemaker::AbsorptionConfig::mean_level_period_s, "s", 0.0,
+                Bounds::non_negative(),
+                "second-order mean-level compensation: design period whose wavenumber k sets the "
+                "estimate b = 2k coth(2kh) <eta_t (eta_m - eta_t)> taken off the gauge "
+                "(docs/wavemaker.md section 3, Mean-level compensation); 0 = off",
+                {"shallow_water_gain", "rational_fit", "user_rational"})
+          .real("mean_level_time_constant_s", &wavemaker::AbsorptionConfig::mean_level_time_constant_s, "s",
+                std::numeric_limits<double>::quiet_NaN(), Bounds::positive(),
+                "time constant of the estimate's low-pass (default mean_level_period_s / 2)",
                 {"shallow_water_gain", "rational_fit", "user_rational"});
   auto drift =
       Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (THEORY.md section 3).")
