@@ -543,12 +543,18 @@ def stored_match(stored, r):
     return next((s for s in stored if same_point(s, r)), None)
 
 
-def merge_with_store(results, stored):
+def merge_with_store(results, stored, study=None):
+    """The study's results with stored entries in place of those it does not hold: a point not started
+    here, an unfinished point where the store has it completed, and an unfinished point where the store
+    has it from another study (a throughput probe measured elsewhere is not replaced by this study's
+    run in progress, whose extrapolation comes from a machine that may be shared)."""
     out = []
     for r in results:
         s = stored_match(stored, r)
+        unfinished = r["status"] != "completed"
         use = s is not None and (
-            r["status"] == "not started" or (s.get("status") == "completed" and r["status"] != "completed"))
+            r["status"] == "not started" or (unfinished and s.get("status") == "completed")
+            or (unfinished and study is not None and s.get("study") not in (None, study)))
         out.append({**s, "from_store": True} if use else r)
     return out
 
@@ -586,7 +592,7 @@ def collect(args):
     pts = points(args)
     store = store_path(args)
     stored = load_store(store)
-    results = merge_with_store([collect_point(study, p) for p in pts], stored)
+    results = merge_with_store([collect_point(study, p) for p in pts], stored, study)
     finest = height_errors(study, results)
     if store:
         save_store(store, results, stored, study, machine_line(load=False))

@@ -43,8 +43,8 @@ def merge_rules():
 
 def store_rules():
     """The result store: a point the study does not hold comes from the store only when the stored entry
-    ran the same physics, d0 and end time; a completed stored point outlives an unfinished rerun; a
-    study result otherwise wins; saving keeps the entries the study did not touch, and an entry of the
+    ran the same physics, d0 and end time; a completed stored point outlives an unfinished rerun, and
+    so does a stored entry of another study (a probe elsewhere); a study result otherwise wins; saving keeps the entries the study did not touch, and an entry of the
     same name with other physics beside the new one; NaN goes to the file as null and comes back; a
     stored finest run without per-gauge heights gives no height error against it (no crash)."""
     args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1)
@@ -66,6 +66,16 @@ def store_rules():
           "a completed stored point outlives an unfinished rerun")
     check(not merged["res_H30"].get("from_store") and merged["res_H30"]["wall_time_s"] == 4000.0,
           "a completed study point replaces the stored one")
+    # A throughput probe from another study (another machine) and this study's run of it in progress.
+    probe = {**pts["res_H40"], "status": "interrupted", "extrapolated": True, "full_wall_time_s": 9000.0,
+             "study": "/elsewhere"}
+    running = {**pts["res_H40"], "status": "interrupted", "extrapolated": True, "full_wall_time_s": 30000.0}
+    kept = ac.merge_with_store([running], [probe], "/study")[0]
+    check(kept.get("from_store") and kept["full_wall_time_s"] == 9000.0,
+          "an unfinished point does not replace another study's stored entry")
+    own = ac.merge_with_store([running], [{**probe, "study": "/study"}], "/study")[0]
+    check(not own.get("from_store") and own["full_wall_time_s"] == 30000.0,
+          "an unfinished point replaces its own study's earlier entry")
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "store.json")
         ac.save_store(path, list(merged.values()), stored, "/study", "test machine")
