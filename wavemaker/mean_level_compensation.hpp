@@ -24,9 +24,9 @@ namespace coflume::wavemaker {
 class MeanLevelEstimator {
  public:
   // period_s: the design period T (0 = off); time_constant_s: tau, NaN = T/2 (the twice-frequency
-  // ripple is then 1/sqrt(1 + (2 pi)^2) = 16 % of the mean it rides on). Throws
-  // std::invalid_argument naming the field on a negative or non-finite period or a time constant
-  // that is not > 0.
+  // ripple is then 1/sqrt(1 + (2 pi)^2) = 16 % of the cross term's amplitude k a_I a_R coth(2kh),
+  // which is the mean only at an antinode of the mean level). Throws std::invalid_argument naming
+  // the field on a negative or non-finite period, or a time constant (given, or T/2) not > 0.
   MeanLevelEstimator(double period_s, double time_constant_s, double depth_m, double gravity_m_per_s2);
 
   bool active() const { return coefficient_per_m_ > 0.0; }

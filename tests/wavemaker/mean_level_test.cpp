@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -97,7 +98,8 @@ double largest_period_mean(const std::vector<double>& v) {
 TEST(MeanLevelCompensation, EstimateConvergesToTheStandingWavesMeanLevelAtTheGauge) {
   const double omega = 2.0 * std::numbers::pi / kPeriod;
   const double k = wave_number_per_m(omega, kDepth);
-  // Three gauge-to-wall distances: near an antinode of the mean level, a negative lobe, in between.
+  // Three gauge-to-wall distances: near a crest of the mean level (cos 2kd = +0.98), near a node
+  // (+0.08) and on a trough (-0.75).
   for (double wall_m : {1.0, 1.25, 1.4}) {
     const OpenLoopRun run = run_open_loop(true, false, wall_m, 30.0);
     const double expected = standing_wave_mean_level_m(run.wall_m, k, kDepth, 2.0 * run.incident_amplitude_m);
@@ -127,10 +129,11 @@ TEST(MeanLevelCompensation, AbsorberNoLongerDriftsOnTheMeanLevelItPredicts) {
   const double drift_compensated = largest_period_mean(compensated.correction);
   const double drift_clean = largest_period_mean(clean.correction);
   // Measured: largest one-period mean of X_c 20.7 mm plain, 3.49 mm compensated, 3.30 mm with no
-  // mean level in the record: the compensation takes 99 % of the mean level's excursion away; 90 %
-  // is asked (the estimator's first-order lag and the record's box average differ in the ramp).
+  // mean level in the record: the compensation takes 99 % of the mean level's excursion away; 97 %
+  // is asked, with margin for the estimator's first-order lag against the record's box average in
+  // the ramp (3 %; 10 % of the excursion left would already be a wrong coefficient of 0.9).
   EXPECT_GT(drift_plain - drift_clean, 0.01);
-  EXPECT_LT(std::abs(drift_compensated - drift_clean), 0.1 * (drift_plain - drift_clean));
+  EXPECT_LT(std::abs(drift_compensated - drift_clean), 0.03 * (drift_plain - drift_clean));
 }
 
 TEST(MeanLevelCompensation, StateWithTheEstimateContinuesBitIdentically) {
@@ -171,6 +174,12 @@ TEST(MeanLevelCompensation, BadSettingsNameTheirKey) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mean_level_time_constant_s"), std::string::npos) << e.what();
   }
+  // Also with the compensation off: a bad value is not silently kept for later.
+  cfg.absorption.mean_level_period_s = 0.0;
+  cfg.absorption.mean_level_time_constant_s = -1.0;
+  EXPECT_THROW(PistonController{cfg}, std::invalid_argument);
+  cfg.absorption.mean_level_time_constant_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NO_THROW(PistonController{cfg});
 }
 
 }  // namespace
