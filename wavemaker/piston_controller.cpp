@@ -183,7 +183,6 @@ std::vector<std::byte> PistonController::get_state() const {
   for (double v : y_) put(out, v);
   put(out, measured_m_);
   put(out, held_error_m_);
-  if (mean_level_.active()) put(out, held_target_m_);  // the layout follows the configuration, as y_ does
   put(out, position_m_);
   put(out, velocity_m_per_s_);
   put(out, target_elevation_m_);
@@ -216,15 +215,12 @@ void PistonController::set_state(std::span<const std::byte> in) {
   double meas, held, pos, vel, tgt, lp, lv, es, eo;
   std::uint8_t ea, sa, aa;
   long ss, as;
-  double held_target = 0.0;
-  get(in, meas); get(in, held);
-  if (mean_level_.active()) get(in, held_target);
-  get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
+  get(in, meas); get(in, held); get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
   get(in, ea); get(in, es); get(in, eo); get(in, sa); get(in, aa); get(in, ss); get(in, as);
   if (!in.empty()) throw std::invalid_argument("wavemaker: controller state bytes are longer than expected");
   time_s_ = t;
   std::copy(y.begin(), y.end(), y_.begin());
-  measured_m_ = meas; held_error_m_ = held; held_target_m_ = held_target; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
+  measured_m_ = meas; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
   last_position_ = lp; last_velocity_ = lv;
   event_ = {ea != 0, es, eo};
   stroke_active_ = sa != 0; accel_active_ = aa != 0;

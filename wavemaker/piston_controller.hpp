@@ -138,7 +138,7 @@ class PistonController {
   double time_s_ = 0.0;
   double measured_m_ = 0.0;
   double held_error_m_ = 0.0;
-  double held_target_m_ = 0.0;
+  double held_target_m_ = 0.0;   // set by every do_step before the solver uses it: not state
   double position_m_ = 0.0, velocity_m_per_s_ = 0.0, target_elevation_m_ = 0.0;
   double last_position_ = 0.0, last_velocity_ = 0.0;  // outputs after the limits, previous step
   ReturnEvent event_;
