@@ -1,6 +1,9 @@
 #include "sph/core/cell_sort.hpp"
 
+#include <omp.h>
+
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <tuple>
 
@@ -35,34 +38,73 @@ void permute_in_place(std::vector<std::uint32_t>& perm, T*... fields) {
   }
 }
 
-// Applies perm (destination k <- source perm[k]) to the fluid's double fields by gathering each
-// into scratch and copying it back, in parallel (the in-place cycle walk above is serial). The
-// arrays keep their storage, so views into them stay valid.
+// Applies perm (destination k <- source perm[k]) to the fluid's double fields and its ids by
+// gathering each into scratch and copying it back, in parallel (the in-place cycle walk above is
+// serial). An id goes through the double scratch exactly (a 32-bit integer is exact in a double).
+// The arrays keep their storage, so views into them stay valid.
 void permute_by_gather(const std::vector<std::uint32_t>& perm, std::initializer_list<double*> fields,
-                       double* scratch, int threads) {
+                       std::uint32_t* ids, double* scratch, int threads) {
   const auto n = static_cast<std::ptrdiff_t>(perm.size());
   const std::uint32_t* src = perm.data();
 #pragma omp parallel num_threads(threads)
-  for (double* field : fields) {
+  {
+    for (double* field : fields) {
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = field[src[k]];
+      for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = field[src[k]];
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) field[k] = scratch[k];
+      for (std::ptrdiff_t k = 0; k < n; ++k) field[k] = scratch[k];
+    }
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = ids[src[k]];
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) ids[k] = static_cast<std::uint32_t>(scratch[k]);
   }
 }
 
 // Stable counting sort of keys key(0..n-1) into buckets 0..buckets-1. starts gets offset + prefix.
+// Each of the threads owns a contiguous range of buckets: it scans every key and counts, prefixes
+// and fills only its own buckets, so no two threads write the same entry and every bucket is filled
+// in the order of i, whatever the thread count (the result is the same as on one thread). Every
+// thread reads all n keys; what is split is the writing and the buckets' prefix sum, which on one
+// thread was the serial part of a step that limited two threads (docs/performance_sph.md).
 template <class Key>
 void counting_sort(std::size_t n, int buckets, std::uint32_t offset, Key&& key, CellStarts& starts,
-                   SortScratch& scratch) {
-  starts.start.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++starts.start[key(i) + 1];
-  starts.start[0] = offset;
-  for (int b = 0; b < buckets; ++b) starts.start[b + 1] += starts.start[b];
-  scratch.cursor.assign(starts.start.begin(), starts.start.end() - 1);
+                   SortScratch& scratch, int threads) {
+  starts.start.resize(static_cast<std::size_t>(buckets) + 1);
+  scratch.cursor.resize(static_cast<std::size_t>(buckets));
   scratch.permutation.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    scratch.permutation[scratch.cursor[key(i)]++ - offset] = static_cast<std::uint32_t>(i);
+  scratch.range_totals.resize(static_cast<std::size_t>(threads));
+  std::uint32_t* start = starts.start.data();
+  std::uint32_t* cursor = scratch.cursor.data();
+  std::uint32_t* perm = scratch.permutation.data();
+  std::uint32_t* totals = scratch.range_totals.data();
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const auto b0 = static_cast<int>(static_cast<std::int64_t>(buckets) * t / nt);
+    const auto b1 = static_cast<int>(static_cast<std::int64_t>(buckets) * (t + 1) / nt);
+    for (int b = b0; b < b1; ++b) start[b + 1] = 0;   // start[b + 1] counts bucket b
+    for (std::size_t i = 0; i < n; ++i) {
+      const int k = key(i);
+      if (k >= b0 && k < b1) ++start[k + 1];
+    }
+    std::uint32_t running = 0;
+    for (int b = b0; b < b1; ++b) {
+      running += start[b + 1];
+      start[b + 1] = running;
+    }
+    totals[t] = running;
+#pragma omp barrier
+    std::uint32_t base = offset;
+    for (int s = 0; s < t; ++s) base += totals[s];
+    for (int b = b0; b < b1; ++b) start[b + 1] += base;
+    if (t == 0) start[0] = offset;
+#pragma omp barrier
+    for (int b = b0; b < b1; ++b) cursor[b] = start[b];
+    for (std::size_t i = 0; i < n; ++i) {
+      const int k = key(i);
+      if (k >= b0 && k < b1) perm[cursor[k]++ - offset] = static_cast<std::uint32_t>(i);
+    }
   }
 }
 
@@ -102,22 +144,21 @@ void sort_fluid_by_cell(const CellGrid& grid, const Domain& domain, ParticleStor
     cell_of[i] = inside_domain(domain, ps.x[i], ps.z[i]) ? grid.cell_of(ps.x[i], ps.z[i]) : cells;
   }
   const auto key = [&](std::size_t i) { return static_cast<int>(cell_of[i]); };
-  counting_sort(ps.fluid_count, cells + 1, 0, key, starts, scratch);
+  counting_sort(ps.fluid_count, cells + 1, 0, key, starts, scratch, threads);
   sort_buckets_by_z(starts, 0, cells, ps.z.data(), scratch.permutation, threads);
   permute_by_gather(scratch.permutation,
                     {ps.x.data(), ps.z.data(), ps.u.data(), ps.w.data(), ps.rho.data(),
                      ps.mass.data()},
-                    ps.x0.data(), threads);
-  permute_in_place(scratch.permutation, ps.id.data());
+                    ps.id.data(), ps.x0.data(), threads);
   ps.fluid_active = starts.start[cells];
 }
 
 void sort_boundary_by_cell(const CellGrid& grid, ParticleStore& ps, CellStarts& starts,
-                           SortScratch& scratch) {
+                           SortScratch& scratch, int threads) {
   const std::size_t nf = ps.fluid_count;
   const auto key = [&](std::size_t k) { return grid.cell_of(ps.x[nf + k], ps.z[nf + k]); };
   counting_sort(ps.boundary_count(), grid.cell_count(), static_cast<std::uint32_t>(nf), key,
-                starts, scratch);
+                starts, scratch, threads);
   sort_buckets_by_z(starts, static_cast<std::uint32_t>(nf), grid.cell_count(), ps.z.data() + nf,
                     scratch.permutation, 1);
   permute_in_place(scratch.permutation, ps.x.data() + nf, ps.z.data() + nf, ps.u.data() + nf,

@@ -19,14 +19,16 @@ namespace coflume::sph {
 struct SortScratch {
   std::vector<std::uint32_t> permutation;   // destination k <- source permutation[k]
   std::vector<std::uint32_t> cursor;        // per-bucket fill position
+  std::vector<std::uint32_t> range_totals;  // particles in each thread's range of buckets
 };
 
-// threads: for the z order within cells and the permutation of the double fields, which goes
-// through particles.x0 (free between steps; resized if smaller than the fluid).
+// threads: for the counting sort, the z order within cells and the permutation of the fluid's
+// fields, which goes through particles.x0 (free between steps; resized if smaller than the fluid).
+// The order is the same whatever the thread count.
 void sort_fluid_by_cell(const CellGrid& grid, const Domain& domain, ParticleStore& particles,
                         CellStarts& starts, SortScratch& scratch, int threads = 1);
 void sort_boundary_by_cell(const CellGrid& grid, ParticleStore& particles, CellStarts& starts,
-                           SortScratch& scratch);
+                           SortScratch& scratch, int threads = 1);
 
 inline bool inside_domain(const Domain& d, double x_m, double z_m) {
   return x_m >= d.x_min_m && x_m <= d.x_max_m && z_m >= d.z_min_m && z_m <= d.z_max_m;

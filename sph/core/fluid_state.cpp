@@ -212,7 +212,7 @@ FluidState::FluidState(FluidSetup s)
 
 void FluidState::update_neighbour_lists() {
   sort_fluid_by_cell(model.grid, setup.domain, particles, fluid_cells, scratch, model.threads);
-  sort_boundary_by_cell(model.grid, particles, boundary_cells, scratch);
+  sort_boundary_by_cell(model.grid, particles, boundary_cells, scratch, model.threads);
 }
 
 void FluidState::evaluate_rates_now() { limits = evaluate_rates(model, lists(), particles); }

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <tuple>
+#include <vector>
 #include <utility>
 
 namespace coflume::sph {
@@ -91,6 +93,46 @@ TEST(NeighbourSearch, CellListFindsExactlyTheBruteForcePairs) {
     for (std::uint32_t i = fluid.start[c]; i < fluid.start[c + 1]; ++i)
       EXPECT_EQ(grid.cell_of(ps.x[i], ps.z[i]), c);
   EXPECT_EQ(ps.fluid_active, fluid.start[grid.cell_count()]);
+}
+
+// The counting sort splits the cells between the threads: the cell starts, the order and every
+// field must come out the same as on one thread (runs are bit-identical across thread counts).
+TEST(NeighbourSearch, SortIsTheSameOnEveryThreadCount) {
+  const Domain domain{0.0, 1.0, 0.0, 0.5};
+  const CellGrid grid = CellGrid::covering(0.0, 1.0, 0.0, 0.5, 0.03);
+  const auto sorted = [&](int threads) {
+    ParticleStore ps = random_store(3000, 600, 11);
+    CellStarts fluid, boundary;
+    SortScratch scratch;
+    sort_fluid_by_cell(grid, domain, ps, fluid, scratch, threads);
+    sort_boundary_by_cell(grid, ps, boundary, scratch, threads);
+    return std::make_tuple(std::move(ps), fluid.start, boundary.start);
+  };
+  const auto [one, fluid_one, boundary_one] = sorted(1);
+  for (const int threads : {2, 3, 7}) {
+    const auto [ps, fluid, boundary] = sorted(threads);
+    EXPECT_EQ(fluid, fluid_one) << threads << " threads";
+    EXPECT_EQ(boundary, boundary_one) << threads << " threads";
+    EXPECT_TRUE(std::equal(one.id.begin(), one.id.end(), ps.id.begin())) << threads << " threads";
+    EXPECT_TRUE(std::equal(one.x.begin(), one.x.end(), ps.x.begin())) << threads << " threads";
+    EXPECT_TRUE(std::equal(one.z.begin(), one.z.end(), ps.z.begin())) << threads << " threads";
+    EXPECT_EQ(ps.fluid_active, one.fluid_active);
+  }
+  // and the one-thread order is the stable order by cell, then z (checked independently)
+  std::vector<std::tuple<int, double, std::uint32_t>> expected;
+  const ParticleStore original = random_store(3000, 600, 11);
+  for (std::size_t i = 0; i < original.fluid_count; ++i) {
+    const bool in = inside_domain(domain, original.x[i], original.z[i]);
+    expected.emplace_back(in ? grid.cell_of(original.x[i], original.z[i]) : grid.cell_count(),
+                          in ? original.z[i] : 0.0, original.id[i]);
+  }
+  // lost particles (outside the domain) go last, in their old order (z 0 for all of them: ties)
+  std::stable_sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) {
+    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
+    return std::get<1>(a) < std::get<1>(b);
+  });
+  ASSERT_LT(one.fluid_active, one.fluid_count);   // some are lost: that bucket is exercised too
+  for (std::size_t i = 0; i < one.fluid_count; ++i) ASSERT_EQ(one.id[i], std::get<2>(expected[i])) << i;
 }
 
 TEST(NeighbourSearch, NeighboursOfPointMatchBruteForce) {
