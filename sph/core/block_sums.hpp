@@ -10,7 +10,7 @@
 // V is the lane type: four or eight doubles, or eight floats (FloatLanes8, pair_arithmetic float),
 // for which r_ab is formed from the double positions and rounded (narrow_to, sph/core/lanes.hpp).
 // Each term's evaluator is a template parameter and inlines into the loop: no indirect call per pair.
-// The loops are always inlined: the AVX-512 column functions (sph/core/rate_evaluation.cpp) must get
+// The loops are always inlined: the AVX-512 column functions (sph/core/rate_passes.hpp) must get
 // them as 512-bit code, not call an out-of-line copy built for AVX2.
 
 #include "sph/core/lanes.hpp"

@@ -10,7 +10,7 @@
 //   L_a = I + beta (M_a^-1 - I),  beta = clamp((lambda_min(M_a) - 0.7) / 0.2, 0, 1),
 // full inside the fluid (lambda_min >= 0.9), none at the surface row. M is summed in the density
 // pass (add_density_range in block_sums.hpp, which visits the same pairs). Applied to the fluid's
-// neighbour sum of the momentum equation (pressure and viscous terms; rate_evaluation.cpp), not to
+// neighbour sum of the momentum equation (pressure and viscous terms; rate_passes.hpp), not to
 // the wall forces or gravity. The correction gives up the exact pairwise antisymmetry, so linear
 // momentum is conserved only to the discretisation error.
 

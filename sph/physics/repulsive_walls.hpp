@@ -42,7 +42,7 @@
 //            psi = (r_a - r_w) . n_w > -db (in front, or just behind: pressure_acts) and |r_a - r_w| < 2h,
 // l_w the length of wall line w stands for (half of each interval it joins, sph/setup), P_w the
 // wall pressure: the Shepard average of the fluid pressures in front of w, each extrapolated
-// hydrostatically to the wall point (wall_pressure_pass in sph/core/rate_evaluation.cpp; taken from
+// hydrostatically to the wall point (wall_pressure_pass in sph/core/rate_passes.hpp; taken from
 // P_a instead, it made the wall push harder the more a particle was compressed, an instability).
 // P_a + P_w is taken >= 0 (the wall pushes, never pulls). Two more terms complete it: the
 // hydrostatic pressure gradient of the missing fluid, a += g z^ V_a with V_a the kernel volume behind the wall (missing_volume), and its continuity,
