@@ -61,13 +61,18 @@ using Lanes = double __attribute__((vector_size(32)));
   return s;
 }
 
-// Wall seconds for every thread of `threads` to run work(thread) once (all start together).
+// Wall seconds for every thread of `threads` to run work(thread) once (all start together); team
+// gets how many threads the runtime started.
 template <class Work>
-double timed(int threads, Work&& work) {
+double timed(int threads, Work&& work, int& team) {
   double sink = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel num_threads(threads) reduction(+ : sink)
-  sink += work(omp_get_thread_num());
+  {
+    sink += work(omp_get_thread_num());
+#pragma omp single nowait
+    team = omp_get_num_threads();
+  }
   const auto t1 = std::chrono::steady_clock::now();
   if (sink == 12345.678) std::printf("%g\n", sink);   // keep the work
   return std::chrono::duration<double>(t1 - t0).count();
@@ -78,7 +83,7 @@ double timed(int threads, Work&& work) {
 int main(int argc, char** argv) {
   CLI::App app{"Throughput of FP-bound, latency-bound and memory-bound loops on 1 and N threads"};
   int threads = 2, repeats = 5;
-  app.add_option("--threads", threads, "threads N to compare with 1")->check(CLI::Range(2, 256));
+  app.add_option("--threads", threads, "threads N to compare with 1 (each touches 256 MiB)")->check(CLI::Range(2, 64));
   app.add_option("--repeats", repeats, "repeats (the best of each is taken)")->check(CLI::Range(1, 100));
   CLI11_PARSE(app, argc, argv);
 
@@ -101,9 +106,15 @@ int main(int argc, char** argv) {
               "N threads", "ratio", repeats, threads);
   for (const Loop& loop : loops) {
     double best1 = 1e300, bestn = 1e300;
+    int team1 = 0, team = 0;
     for (int r = 0; r < repeats; ++r) {
-      best1 = std::min(best1, timed(1, loop.run));
-      bestn = std::min(bestn, timed(threads, loop.run));
+      best1 = std::min(best1, timed(1, loop.run, team1));
+      bestn = std::min(bestn, timed(threads, loop.run, team));
+    }
+    if (team != threads) {
+      std::fprintf(stderr, "core_sharing_probe: asked for %d threads, the OpenMP runtime started %d\n",
+                   threads, team);
+      return 1;
     }
     const double rate1 = loop.work_per_thread / best1, raten = threads * loop.work_per_thread / bestn;
     std::printf("%-7s %10.2f %10.2f %6.2f  %s\n", loop.name, rate1, raten, raten / rate1, loop.unit);

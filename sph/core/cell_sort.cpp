@@ -12,7 +12,7 @@ namespace coflume::sph {
 namespace {
 
 // Applies perm (destination k <- source perm[k], both relative to the field pointers) to every
-// field, following each cycle once. The top bit of perm marks visited entries (and is cleared).
+// field, following each cycle once. The top bit of perm marks visited entries (left set: the next sort rewrites every entry).
 template <class... T>
 void permute_in_place(std::vector<std::uint32_t>& perm, T*... fields) {
   constexpr std::uint32_t kVisited = 1u << 31;

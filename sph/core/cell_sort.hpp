@@ -4,8 +4,8 @@
 // are sorted as two groups; fluid particles outside the domain go to one extra bucket after the
 // cells (lost: frozen and left out of every sum). The boundary permutation is applied in place,
 // cycle by cycle, to all fields at once, so sorting needs no second copy of the arrays (only the
-// permutation); the fluid's double fields go instead through the start-of-step array x0, which is
-// free between steps, in parallel (gather, copy back: the arrays keep their storage).
+// permutation); the fluid's double fields and ids go instead through the start-of-step array x0,
+// which is free between steps, in parallel (gather, copy back: the arrays keep their storage).
 
 #include "sph/core/cell_grid.hpp"
 #include "sph/core/particle_store.hpp"

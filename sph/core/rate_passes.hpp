@@ -16,9 +16,7 @@
 #include <limits>
 
 // The column functions take and return vectors only inside these units, and the AVX-512 ones are
-// called only where the CPU has AVX-512: the ABI note of g++ does not apply.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
+// called only where the CPU has AVX-512: g++'s ABI note does not apply (-Wno-psabi, sph/CMakeLists.txt).
 
 namespace coflume::sph {
 
@@ -384,4 +382,3 @@ TimeStepLimits evaluate_after_equation_of_state(const RateModel& model, const K&
 }  // namespace rate_passes
 }  // namespace coflume::sph
 
-#pragma GCC diagnostic pop

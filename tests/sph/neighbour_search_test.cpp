@@ -4,10 +4,12 @@
 #include "sph/fluid.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 #include <utility>
@@ -99,40 +101,75 @@ TEST(NeighbourSearch, CellListFindsExactlyTheBruteForcePairs) {
 // field must come out the same as on one thread (runs are bit-identical across thread counts).
 TEST(NeighbourSearch, SortIsTheSameOnEveryThreadCount) {
   const Domain domain{0.0, 1.0, 0.0, 0.5};
-  const CellGrid grid = CellGrid::covering(0.0, 1.0, 0.0, 0.5, 0.03);
-  const auto sorted = [&](int threads) {
+  const auto store = [] {
     ParticleStore ps = random_store(3000, 600, 11);
-    CellStarts fluid, boundary;
-    SortScratch scratch;
-    sort_fluid_by_cell(grid, domain, ps, fluid, scratch, threads);
-    sort_boundary_by_cell(grid, ps, boundary, scratch, threads);
-    return std::make_tuple(std::move(ps), fluid.start, boundary.start);
+    for (std::size_t i = 0; i < ps.size; ++i) {   // every field distinct, so a mixed-up one shows
+      ps.u[i] = 1.0 + 1e-3 * static_cast<double>(i);
+      ps.w[i] = 2.0 - 1e-3 * static_cast<double>(i);
+      ps.rho[i] = 1000.0 + static_cast<double>(i % 97);
+      ps.mass[i] = 0.1 + 1e-6 * static_cast<double>(i);
+      if (i >= ps.fluid_count) {
+        const std::size_t b = i - ps.fluid_count;
+        ps.structure[i] = static_cast<std::uint16_t>(b % 5);
+        ps.rest_x[b] = static_cast<double>(b);
+        ps.rest_z[b] = -static_cast<double>(b);
+        ps.normal_x[b] = 0.5 + 1e-4 * static_cast<double>(b);
+        ps.normal_z[b] = 0.25 - 1e-4 * static_cast<double>(b);
+      }
+    }
+    return ps;
   };
-  const auto [one, fluid_one, boundary_one] = sorted(1);
-  for (const int threads : {2, 3, 7}) {
-    const auto [ps, fluid, boundary] = sorted(threads);
-    EXPECT_EQ(fluid, fluid_one) << threads << " threads";
-    EXPECT_EQ(boundary, boundary_one) << threads << " threads";
-    EXPECT_TRUE(std::equal(one.id.begin(), one.id.end(), ps.id.begin())) << threads << " threads";
-    EXPECT_TRUE(std::equal(one.x.begin(), one.x.end(), ps.x.begin())) << threads << " threads";
-    EXPECT_TRUE(std::equal(one.z.begin(), one.z.end(), ps.z.begin())) << threads << " threads";
-    EXPECT_EQ(ps.fluid_active, one.fluid_active);
+  // the thread counts must really be used (an OMP_THREAD_LIMIT would make the comparison empty)
+  int team = 0;
+#pragma omp parallel num_threads(7)
+#pragma omp single
+  team = omp_get_num_threads();
+  ASSERT_EQ(team, 7) << "the OpenMP runtime would not start 7 threads";
+  // 0.03 m cells: 34 x 17; 0.6 m cells: 2 x 1, fewer cells than threads (empty ranges)
+  for (const double cell_m : {0.03, 0.6}) {
+    const CellGrid grid = CellGrid::covering(0.0, 1.0, 0.0, 0.5, cell_m);
+    const auto sorted = [&](int threads) {
+      ParticleStore ps = store();
+      CellStarts fluid, boundary;
+      SortScratch scratch;
+      sort_fluid_by_cell(grid, domain, ps, fluid, scratch, threads);
+      sort_boundary_by_cell(grid, ps, boundary, scratch, threads);
+      return std::make_tuple(std::move(ps), fluid.start, boundary.start);
+    };
+    const auto [one, fluid_one, boundary_one] = sorted(1);
+    for (const int threads : {2, 3, 7}) {
+      const auto [ps, fluid, boundary] = sorted(threads);
+      SCOPED_TRACE(std::to_string(threads) + " threads, cells of " + std::to_string(cell_m) + " m");
+      EXPECT_EQ(fluid, fluid_one);
+      EXPECT_EQ(boundary, boundary_one);
+      EXPECT_EQ(ps.fluid_active, one.fluid_active);
+      EXPECT_EQ(ps.id, one.id);
+      EXPECT_EQ(ps.structure, one.structure);
+      for (const auto field : {&ParticleStore::x, &ParticleStore::z, &ParticleStore::u, &ParticleStore::w,
+                               &ParticleStore::rho, &ParticleStore::mass, &ParticleStore::rest_x,
+                               &ParticleStore::rest_z, &ParticleStore::normal_x, &ParticleStore::normal_z}) {
+        EXPECT_TRUE(ps.*field == one.*field);
+      }
+    }
+    // and the one-thread fluid order is the stable order by cell, then z (checked independently);
+    // lost particles (outside the domain) go last, in their old order (z 0 for all of them: ties)
+    const ParticleStore original = store();
+    std::vector<std::tuple<int, double, std::uint32_t>> expected;
+    for (std::size_t i = 0; i < original.fluid_count; ++i) {
+      const bool in = inside_domain(domain, original.x[i], original.z[i]);
+      expected.emplace_back(in ? grid.cell_of(original.x[i], original.z[i]) : grid.cell_count(),
+                            in ? original.z[i] : 0.0, original.id[i]);
+    }
+    std::stable_sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) {
+      if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
+      return std::get<1>(a) < std::get<1>(b);
+    });
+    ASSERT_LT(one.fluid_active, one.fluid_count);   // some are lost: that bucket is exercised too
+    for (std::size_t i = 0; i < one.fluid_count; ++i) {
+      ASSERT_EQ(one.id[i], std::get<2>(expected[i])) << i;
+      ASSERT_EQ(one.u[i], original.u[one.id[i]]) << i;   // the fields moved with their particle
+    }
   }
-  // and the one-thread order is the stable order by cell, then z (checked independently)
-  std::vector<std::tuple<int, double, std::uint32_t>> expected;
-  const ParticleStore original = random_store(3000, 600, 11);
-  for (std::size_t i = 0; i < original.fluid_count; ++i) {
-    const bool in = inside_domain(domain, original.x[i], original.z[i]);
-    expected.emplace_back(in ? grid.cell_of(original.x[i], original.z[i]) : grid.cell_count(),
-                          in ? original.z[i] : 0.0, original.id[i]);
-  }
-  // lost particles (outside the domain) go last, in their old order (z 0 for all of them: ties)
-  std::stable_sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) {
-    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
-    return std::get<1>(a) < std::get<1>(b);
-  });
-  ASSERT_LT(one.fluid_active, one.fluid_count);   // some are lost: that bucket is exercised too
-  for (std::size_t i = 0; i < one.fluid_count; ++i) ASSERT_EQ(one.id[i], std::get<2>(expected[i])) << i;
 }
 
 TEST(NeighbourSearch, NeighboursOfPointMatchBruteForce) {
