@@ -4,6 +4,7 @@
 #include "sph/monitors/particles_in_walls.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -78,20 +79,46 @@ FluidSweep StepMonitors::sweep(const FluidState& s) const {
   const double* rho = ps.rho.data();
   const double* p = ps.p.data();
   const double* m = ps.mass.data();
-  // Serial and in a fixed order: the same state gives the same sums (deterministic trips).
-  double energy = 0.0, nan_probe = 0.0, force = 0.0;
-  double rho_lo = std::numeric_limits<double>::infinity(), rho_hi = -rho_lo;
+  // In chunks that depend only on the particle count, summed each in index order and then added in
+  // chunk order: the same state gives the same sums whatever the thread count (deterministic
+  // trips), and the sweep, done every step, no longer runs on one thread while the others wait.
+  struct Part {
+    double energy = 0.0, nan_probe = 0.0, force = 0.0;
+    double rho_lo = std::numeric_limits<double>::infinity();
+    double rho_hi = -std::numeric_limits<double>::infinity();
+  };
+  constexpr std::size_t kMaxParts = 256;
+  const std::size_t n = ps.fluid_count, active = ps.fluid_active;
+  const std::size_t chunk = std::max<std::size_t>(8192, (n + kMaxParts - 1) / kMaxParts);
+  const auto parts = static_cast<std::ptrdiff_t>((n + chunk - 1) / chunk);
+  std::array<Part, kMaxParts> part;
   const double face = paddle_face_rest_x_m_ + s.paddle_now.displacement_m;
   const double band_hi = face + band_m_;
   const bool paddle = has_paddle_;
-  for (std::size_t i = 0; i < ps.fluid_count; ++i) {
-    energy += m[i] * (0.5 * (u[i] * u[i] + w[i] * w[i]) + g * z[i]);
-    nan_probe += (x[i] - x[i]) + (rho[i] - rho[i]);   // 0 when finite, NaN otherwise
-    if (i < ps.fluid_active) {
-      rho_lo = std::min(rho_lo, rho[i]);
-      rho_hi = std::max(rho_hi, rho[i]);
-      if (paddle && x[i] > face && x[i] < band_hi) force += p[i];
+#pragma omp parallel for schedule(static) num_threads(s.model.threads)
+  for (std::ptrdiff_t c = 0; c < parts; ++c) {
+    Part q;
+    const std::size_t b = static_cast<std::size_t>(c) * chunk, e = std::min(n, b + chunk);
+    for (std::size_t i = b; i < e; ++i) {
+      q.energy += m[i] * (0.5 * (u[i] * u[i] + w[i] * w[i]) + g * z[i]);
+      q.nan_probe += (x[i] - x[i]) + (rho[i] - rho[i]);   // 0 when finite, NaN otherwise
+      if (i < active) {
+        q.rho_lo = std::min(q.rho_lo, rho[i]);
+        q.rho_hi = std::max(q.rho_hi, rho[i]);
+        if (paddle && x[i] > face && x[i] < band_hi) q.force += p[i];
+      }
     }
+    part[static_cast<std::size_t>(c)] = q;
+  }
+  double energy = 0.0, nan_probe = 0.0, force = 0.0;
+  double rho_lo = std::numeric_limits<double>::infinity(), rho_hi = -rho_lo;
+  for (std::ptrdiff_t c = 0; c < parts; ++c) {
+    const Part& q = part[static_cast<std::size_t>(c)];
+    energy += q.energy;
+    nan_probe += q.nan_probe;
+    force += q.force;
+    rho_lo = std::min(rho_lo, q.rho_lo);
+    rho_hi = std::max(rho_hi, q.rho_hi);
   }
   FluidSweep f;
   f.energy_J_m = energy;

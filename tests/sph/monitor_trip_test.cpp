@@ -232,6 +232,34 @@ void advance(Fluid& fluid, int steps) {
   for (int i = 0; i < steps; ++i) fluid.step(fluid.stable_time_step());
 }
 
+// The sweep behind the energy budget and the density bounds sums its particles in chunks of at
+// least 8192 on every thread: with about 25,000 fluid particles (four chunks) the budget after some
+// steps must be the same on one, two and three threads, bit for bit.
+TEST(MonitorTrip, EnergyBudgetIsTheSameOnEveryThreadCount) {
+  const auto budget_after_steps = [](int threads) {
+    PhysicsConfig physics;
+    physics.viscosity.name = "artificial_viscosity";
+    physics.viscosity.alpha = 0.1;
+    physics.threads = threads;
+    test::TankSpec tank;
+    tank.length_m = 1.0;
+    tank.height_m = 0.3;
+    tank.fill_length_m = 0.5;
+    tank.depth_m = 0.2;
+    tank.d0_m = 0.002;
+    tank.hydrostatic_boundary = false;
+    Fluid fluid(test::make_tank(tank, physics));
+    const ParticleView v = fluid.particles();
+    EXPECT_GT(std::count(v.role.begin(), v.role.end(), ParticleRole::fluid), 3 * 8192);
+    advance(fluid, 8);
+    return fluid.energy_budget_excess_J_m();
+  };
+  const double one = budget_after_steps(1);
+  ASSERT_NE(one, 0.0);
+  EXPECT_EQ(budget_after_steps(2), one);
+  EXPECT_EQ(budget_after_steps(3), one);
+}
+
 // A checkpoint (save_state) carries the energy budget: the resumed fluid's budget after further
 // steps equals the uninterrupted one's bit for bit. A last good state carries none: restoring it
 // starts the budget afresh (excess 0 at the restored state).
