@@ -19,22 +19,27 @@ namespace {
 constexpr double kD0_m = 0.01;
 constexpr std::size_t kStateHeaderBytes = 97;   // save_state(): magic, counts, times, paddle, flag
 
-// A 0.1 m wide, 0.2 m high column in a 0.4 m tank (200 particles): breaks within ~0.1 s.
-FluidSetup small_dam_break(const MonitorConfig& monitors) {
+// A column 0.2 m high and fill_length_m wide in a tank length_m long and 0.3 m high, lattice d0_m,
+// artificial viscosity.
+FluidSetup dam_break(const MonitorConfig& monitors, double length_m, double fill_length_m, double d0_m,
+                     int threads) {
   PhysicsConfig physics;
   physics.viscosity.name = "artificial_viscosity";
   physics.viscosity.alpha = 0.1;
-  physics.threads = 1;
+  physics.threads = threads;
   physics.monitors = monitors;
   test::TankSpec tank;
-  tank.length_m = 0.4;
+  tank.length_m = length_m;
   tank.height_m = 0.3;
-  tank.fill_length_m = 0.1;
+  tank.fill_length_m = fill_length_m;
   tank.depth_m = 0.2;
-  tank.d0_m = kD0_m;
+  tank.d0_m = d0_m;
   tank.hydrostatic_boundary = false;
   return test::make_tank(tank, physics);
 }
+
+// A 0.1 m wide, 0.2 m high column in a 0.4 m tank (200 particles): breaks within ~0.1 s.
+FluidSetup small_dam_break(const MonitorConfig& monitors) { return dam_break(monitors, 0.4, 0.1, kD0_m, 1); }
 
 // Steps until t_end or a trip; returns the trip (monitor empty when none).
 TripReport run_until_trip(Fluid& fluid, double t_end_s) {
@@ -237,18 +242,7 @@ void advance(Fluid& fluid, int steps) {
 // steps must be the same on one, two and three threads, bit for bit.
 TEST(MonitorTrip, EnergyBudgetIsTheSameOnEveryThreadCount) {
   const auto budget_after_steps = [](int threads) {
-    PhysicsConfig physics;
-    physics.viscosity.name = "artificial_viscosity";
-    physics.viscosity.alpha = 0.1;
-    physics.threads = threads;
-    test::TankSpec tank;
-    tank.length_m = 1.0;
-    tank.height_m = 0.3;
-    tank.fill_length_m = 0.5;
-    tank.depth_m = 0.2;
-    tank.d0_m = 0.002;
-    tank.hydrostatic_boundary = false;
-    Fluid fluid(test::make_tank(tank, physics));
+    Fluid fluid(dam_break(MonitorConfig{}, 1.0, 0.5, 0.002, threads));
     const ParticleView v = fluid.particles();
     EXPECT_GT(std::count(v.role.begin(), v.role.end(), ParticleRole::fluid), 3 * 8192);
     advance(fluid, 8);
