@@ -18,6 +18,7 @@ void register_all_commands(CLI::App& app) {
   register_reflection_command(app);
   register_theory_command(app);
   register_controller_command(app);
+  register_replay_command(app);
 }
 
 }  // namespace coflume::app

@@ -17,6 +17,7 @@ void register_scene_format_command(CLI::App& app);
 void register_reflection_command(CLI::App& app);
 void register_theory_command(CLI::App& app);
 void register_controller_command(CLI::App& app);
+void register_replay_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();
