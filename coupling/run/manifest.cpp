@@ -3,6 +3,7 @@
 #include "coupling/run/atomic_file.hpp"
 #include "sph/core/rate_evaluation.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -23,8 +24,10 @@ nlohmann::json machine_description() {
       break;
     }
   }
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   return {{"cpu", cpu}, {"simd_lanes", sph::lane_width_name(sph::fastest_lane_width())},
-          {"logical_cores", std::thread::hardware_concurrency()}};
+          {"logical_cores", std::thread::hardware_concurrency()},
+          {"omp_wait_policy", wait_policy ? std::string(wait_policy) : std::string("libgomp default")}};
 }
 
 }  // namespace coflume::run

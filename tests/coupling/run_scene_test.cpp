@@ -101,6 +101,20 @@ TEST(FlumeCommand, BadSceneExitsNonZeroNamingFileAndLineAndWritesNothing) {
   EXPECT_NE(message.find(bad + ":11: key 'd0_m'"), std::string::npos) << message;
 }
 
+// flume starts itself again with OMP_WAIT_POLICY=passive unless the user chose a policy
+// (coupling/app/main.cpp), and the manifest says which policy the run had.
+TEST(FlumeCommand, WaitsPassivelyUnlessTheUserChoseAnOpenMpWaitPolicy) {
+  for (const auto& [env, expected] : {std::pair<std::string, std::string>{"env -u OMP_WAIT_POLICY ", "passive"},
+                                      {"env OMP_WAIT_POLICY=active ", "active"}}) {
+    const fs::path out = fresh_dir("wait_policy_" + expected);
+    const int rc = std::system((env + kFlume + " run " + kTiny + " --out " + out.string() + " 2>/dev/null").c_str());
+    ASSERT_EQ(rc, 0) << env;
+    nlohmann::json m;
+    std::ifstream(out / "manifest.json") >> m;
+    EXPECT_EQ(m["machine"]["omp_wait_policy"], expected) << env;
+  }
+}
+
 TEST(FlumeCommand, UnwritableOutputFolderIsRefusedBeforeRunning) {
   const int rc = std::system((kFlume + " run " + kTiny + " --out /proc/coflume_cannot_write 2>/dev/null").c_str());
   EXPECT_NE(rc, 0);
