@@ -9,10 +9,11 @@ function(coflume_module_tests name)
   target_compile_definitions(${name} PRIVATE
     COFLUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     COFLUME_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  # OMP_WAIT_POLICY=PASSIVE: a thread waiting at a barrier sleeps instead of spinning. ctest runs tests
-  # side by side (-j nproc) and many use 2 threads, so threads outnumber cores; spinning threads then
+  # OMP_WAIT_POLICY=PASSIVE: a thread waiting at a barrier sleeps instead of spinning. scripts/test.sh
+  # runs ctest -j nproc and many tests use 2 threads, so threads outnumber cores; spinning threads then
   # take the core from the one they wait for (DamBreak.TwoRunsAreBitIdentical beside two busy threads:
-  # 116 s spinning, 0.76 s passive). Results do not depend on it (docs/performance_sph.md).
+  # 116 s spinning, 0.76 s passive). Results do not depend on it (docs/performance_sph.md). It
+  # replaces a policy set by the user for the tests.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 

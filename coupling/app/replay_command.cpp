@@ -44,7 +44,7 @@ void register_replay_command(CLI::App& app) {
       std::cerr << "flume replay: " << e.what() << "\n";
       set_exit_code(2);
     } catch (const std::exception& e) {
-      std::cerr << "flume replay: " << *run_dir << ": " << e.what() << "\n";
+      std::cerr << "flume replay: " << e.what() << "\n";
       set_exit_code(1);
     }
   });

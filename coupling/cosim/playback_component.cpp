@@ -11,14 +11,15 @@
 namespace coflume::cosim {
 
 namespace {
-constexpr ValueReference kOutput = 10;
+constexpr ValueReference kOutput = 1;
+constexpr ValueReference kFirstInput = 100;
 
 ComponentDescription describe(const std::string& output_name, const std::string& output_unit,
                               const std::vector<PlaybackInput>& inputs) {
   ComponentDescription d{"coflume_playback", "a recorded signal played back on its own time grid", {}};
   d.variables.push_back({output_name, kOutput, Causality::output, output_unit, 0.0, "recorded value"});
   for (std::size_t i = 0; i < inputs.size(); ++i)
-    d.variables.push_back({inputs[i].name, static_cast<ValueReference>(i + 1), Causality::input, inputs[i].unit, 0.0,
+    d.variables.push_back({inputs[i].name, kFirstInput + static_cast<ValueReference>(i), Causality::input, inputs[i].unit, 0.0,
                            "held, not used"});
   return d;
 }
@@ -61,12 +62,12 @@ void PlaybackComponent::do_do_step(TimePoint t, Duration h) {
 
 void PlaybackComponent::do_get_real(std::span<const ValueReference> references, std::span<double> values) const {
   for (std::size_t i = 0; i < references.size(); ++i)
-    values[i] = references[i] == kOutput ? values_[row_] : held_inputs_[references[i] - 1];
+    values[i] = references[i] == kOutput ? values_[row_] : held_inputs_[references[i] - kFirstInput];
 }
 
 void PlaybackComponent::do_set_real(std::span<const ValueReference> references, std::span<const double> values) {
   // The base class has refused the output already: every reference here is an input.
-  for (std::size_t i = 0; i < references.size(); ++i) held_inputs_[references[i] - 1] = values[i];
+  for (std::size_t i = 0; i < references.size(); ++i) held_inputs_[references[i] - kFirstInput] = values[i];
 }
 
 std::vector<std::uint8_t> PlaybackComponent::do_get_state() const {
@@ -78,12 +79,15 @@ std::vector<std::uint8_t> PlaybackComponent::do_get_state() const {
 }
 
 void PlaybackComponent::do_set_state(std::span<const std::uint8_t> bytes) {
+  // Decode everything first: a rejected state leaves the component as it was.
   const char* truncated = "playback: state truncated";
   const auto row = take_bytes<std::uint64_t>(bytes, truncated);
   if (row >= times_.size()) throw std::invalid_argument("playback: state row beyond the record");
-  for (double& v : held_inputs_) v = take_bytes<double>(bytes, truncated);
+  std::vector<double> held(held_inputs_.size());
+  for (double& v : held) v = take_bytes<double>(bytes, truncated);
   if (!bytes.empty()) throw std::invalid_argument("playback: state has trailing bytes");
   row_ = static_cast<std::size_t>(row);
+  held_inputs_ = std::move(held);
 }
 
 }  // namespace coflume::cosim

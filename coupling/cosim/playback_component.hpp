@@ -3,12 +3,12 @@
 // controller is replayed against the gauge record of an earlier run (coupling/run/replay.hpp).
 //
 // Variables (value reference, causality, unit):
-//   <output>    10   output  <unit>  the recorded value at the component's current time
-//   <inputs>    1..  input   m, m/s  held and otherwise ignored (so that a controller's outputs can be
+//   <output>      1  output  <unit>  the recorded value at the component's current time
+//   <inputs>   100..  input  <unit>  held and otherwise ignored (so that a controller's outputs can be
 //                                    connected exactly as they were to the fluid)
 // It reports the record's next interval as its stable step (StepSizeReporter), so a master that
 // follows it steps on the recorded time grid; do_step(t, h) must land on a recorded time, else
-// ComponentError naming the time. The state is the index of the current row.
+// ComponentError naming the time. The state is the index of the current row and the held inputs.
 
 #include "coupling/cosim/component.hpp"
 #include "coupling/cosim/time.hpp"

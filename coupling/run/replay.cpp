@@ -16,26 +16,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace coflume::run {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 
 namespace {
 
-// The recorded run: its scene copy and the exchanged signals, checked to be replayable.
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot read '{}'", path.string()));
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The recorded run: its scene copy, its manifest and the exchanged signals, checked to be replayable.
 struct RecordedRun {
+  json manifest;
   scene::Scene scene;
   io::TimeSeries exchange;
   std::string gauge_column;  // "fluid.<paddle gauge output>"
+  std::string gauge_unit;
 };
 
+const scene::ProbeRequest& paddle_gauge(const scene::Scene& s) {
+  // A scene with a controller has exactly this probe (the loader refuses it otherwise).
+  return *std::find_if(s.probes.begin(), s.probes.end(),
+                       [](const scene::ProbeRequest& p) { return p.kind == "paddle_surface_elevation"; });
+}
+
 RecordedRun read_recorded_run(const fs::path& dir) {
-  const fs::path scene_copy = dir / "scene.yaml";
-  if (!fs::exists(scene_copy))
-    throw std::runtime_error(fmt::format("'{}' is not a run folder: no scene.yaml", dir.string()));
-  RecordedRun r{scene::load_scene(scene_copy.string()), {}, {}};
+  const fs::path copy = dir / "scene.yaml", manifest = dir / "manifest.json";
+  if (!fs::exists(copy) || !fs::exists(manifest))
+    throw std::runtime_error(fmt::format("'{}' is not a run folder: no scene.yaml or manifest.json", dir.string()));
+  RecordedRun r;
+  try {
+    r.manifest = json::parse(read_text(manifest));
+  } catch (const json::exception& e) {
+    throw std::runtime_error(fmt::format("'{}' is not a run's manifest: {}", manifest.string(), e.what()));
+  }
+  // Relative paths in the copy (an FMU) resolve against the folder of the scene the run started from,
+  // as they did then (the manifest keeps its absolute path; older manifests do not: then the copy's).
+  const json& source = r.manifest["scene"]["source_file_absolute"];
+  r.scene = scene::load_scene_text(read_text(copy), source.is_string() ? source.get<std::string>() : copy.string());
   if (!r.scene.controller && !r.scene.controller_fmu)
     throw std::runtime_error(fmt::format("the run in '{}' has no controller, so no gauge record to replay",
                                          dir.string()));
@@ -44,18 +70,33 @@ RecordedRun read_recorded_run(const fs::path& dir) {
         "the run in '{}' recorded its exchange every {} steps (coupling.record_every_n_steps); a replay needs "
         "every communication step",
         dir.string(), r.scene.coupling.record_every_n_steps));
-  r.exchange = io::read_hdf5_time_series(dir / "exchange.h5");
-  for (const auto& name : r.exchange.names)
-    if (name.starts_with("fluid.")) r.gauge_column = name;
+  const fs::path h5 = dir / "exchange.h5";
+  r.exchange = io::read_hdf5_time_series(h5);
+  for (std::size_t i = 0; i < r.exchange.names.size(); ++i)
+    if (r.exchange.names[i].starts_with("fluid.")) {
+      r.gauge_column = r.exchange.names[i];
+      r.gauge_unit = r.exchange.units[i];
+    }
   if (r.gauge_column.empty() || r.exchange.t_s.size() < 2)
-    throw std::runtime_error(fmt::format("'{}' holds no fluid signal with at least two rows",
-                                         (dir / "exchange.h5").string()));
+    throw std::runtime_error(fmt::format("'{}' holds no fluid signal with at least two rows", h5.string()));
+  for (const char* c : {"controller.paddle_x_m", "controller.paddle_u_m_s"}) (void)r.exchange.column(c);
   return r;
 }
 
 std::unique_ptr<cosim::Component> make_controller(const scene::Scene& s) {
   if (s.controller) return std::make_unique<cosim::ControllerComponent>(*s.controller);
   return fmu::FmuComponent::load(s.controller_fmu->resolved_path);
+}
+
+// True when `inner` is `outer` or lies below it.
+bool within(const fs::path& inner, const fs::path& outer) {
+  const auto normal = [](const fs::path& p) {
+    fs::path c = fs::weakly_canonical(fs::absolute(p));
+    return c.has_filename() ? c : c.parent_path();  // "dir/" and "dir" alike
+  };
+  const fs::path a = normal(inner), b = normal(outer);
+  auto [end_b, end_a] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
+  return end_b == b.end();
 }
 
 }  // namespace
@@ -65,15 +106,20 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   check_output_folder(options.out_dir, options.overwrite);
   const RecordedRun run = read_recorded_run(options.run_dir);
   const fs::path scene_path = options.controller_scene.empty() ? options.run_dir / "scene.yaml" : options.controller_scene;
-  const scene::Scene controller_scene = scene::load_scene(scene_path.string());
+  if (within(options.run_dir, options.out_dir) || within(scene_path, options.out_dir))
+    throw OutputFolderError(fmt::format("the replay's folder '{}' holds the run or the controller scene it reads; "
+                                        "choose another --out",
+                                        options.out_dir.string()));
+  const scene::Scene controller_scene =
+      options.controller_scene.empty() ? run.scene : scene::load_scene(scene_path.string());
   if (!controller_scene.controller && !controller_scene.controller_fmu)
-    throw std::runtime_error(fmt::format("'{}' has no controller block to replay", scene_path.string()));
-  if (controller_scene.controller && run.scene.controller &&
-      controller_scene.controller->gauge_distance_m != run.scene.controller->gauge_distance_m)
+    throw std::runtime_error(fmt::format("'{}' has no controller or controller_fmu block to replay", scene_path.string()));
+  const double recorded_at = paddle_gauge(run.scene).offset_m, wanted_at = paddle_gauge(controller_scene).offset_m;
+  if (wanted_at != recorded_at)
     throw std::runtime_error(fmt::format(
         "'{}' puts the absorption gauge {} m in front of the paddle, the run measured at {} m; a record holds "
         "the elevation at one place only",
-        scene_path.string(), controller_scene.controller->gauge_distance_m, run.scene.controller->gauge_distance_m));
+        scene_path.string(), wanted_at, recorded_at));
 
   std::vector<cosim::TimePoint> times;
   times.reserve(run.exchange.t_s.size());
@@ -81,7 +127,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   const std::string gauge = run.gauge_column.substr(std::string("fluid.").size());
   auto controller = make_controller(controller_scene);
   auto playback = std::make_unique<cosim::PlaybackComponent>(
-      times, run.exchange.column(run.gauge_column), gauge, "m",
+      times, run.exchange.column(run.gauge_column), gauge, run.gauge_unit,
       std::vector<cosim::PlaybackInput>{{"paddle_x_m", "m"}, {"paddle_u_m_s", "m/s"}});
   const cosim::TimePoint end = playback->last_time();
 
@@ -96,43 +142,59 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   master.connect("controller.paddle_u_m_s", "recorded_fluid.paddle_u_m_s");
 
   prepare_output_folder(options.out_dir, options.overwrite);
-  fs::copy_file(scene_path, options.out_dir / "controller_scene.yaml");
-  auto writer = open_series(options.out_dir, "exchange", master.exchanged_signals(), nullptr);
-  CountingWriter* exchange = writer.get();
-  master.add_recorder(std::move(writer));
-  master.initialise();
-  master.run();
-  master.terminate();
-  exchange->flush();
-
-  // Compare with the record row by row (the replay steps on the record's grid, so rows pair up).
-  const io::TimeSeries replayed = io::read_hdf5_time_series(options.out_dir / "exchange.h5");
-  const auto& x0 = run.exchange.column("controller.paddle_x_m");
-  const auto& u0 = run.exchange.column("controller.paddle_u_m_s");
-  const auto& x1 = replayed.column("controller.paddle_x_m");
-  const auto& u1 = replayed.column("controller.paddle_u_m_s");
+  json summary{{"coflume_version", std::string(version())},
+               {"status", "running"},
+               {"source_run", fs::absolute(options.run_dir).string()},
+               {"source_run_status", run.manifest.value("status", "unknown")},
+               {"source_end_time_s", run.scene.end_time_s},
+               {"source_rows", run.exchange.t_s.size()},
+               {"gauge_signal", run.gauge_column},
+               {"controller_scene", fs::absolute(scene_path).string()},
+               {"coupling_algorithm", run.scene.coupling.algorithm},
+               {"note", "open loop: the controller answers the recorded gauge signal, not the waves it would make "
+                        "itself"}};
+  const fs::path summary_file = options.out_dir / "replay.json";
+  write_file_atomically(summary_file, summary.dump(2) + "\n");
   ReplayResult result;
-  result.steps = static_cast<std::size_t>(master.steps_taken());
-  result.end_s = cosim::to_seconds(end);
-  result.identical = x1.size() == x0.size();
-  for (std::size_t i = 0; i < std::min(x0.size(), x1.size()); ++i) {
-    result.paddle_x_max_abs_difference_m = std::max(result.paddle_x_max_abs_difference_m, std::abs(x1[i] - x0[i]));
-    result.paddle_u_max_abs_difference_m_s = std::max(result.paddle_u_max_abs_difference_m_s, std::abs(u1[i] - u0[i]));
-    result.identical = result.identical && x1[i] == x0[i] && u1[i] == u0[i];
+  try {
+    fs::copy_file(scene_path, options.out_dir / "controller_scene.yaml");
+    auto writer = open_series(options.out_dir, "exchange", master.exchanged_signals(), nullptr);
+    CountingWriter* exchange = writer.get();
+    master.add_recorder(std::move(writer));
+    master.initialise();
+    master.run();
+    master.terminate();
+    exchange->flush();
+
+    // Compare with the record row by row (the replay steps on the record's grid, so rows pair up).
+    const io::TimeSeries replayed = io::read_hdf5_time_series(options.out_dir / "exchange.h5");
+    const auto& x0 = run.exchange.column("controller.paddle_x_m");
+    const auto& u0 = run.exchange.column("controller.paddle_u_m_s");
+    const auto& x1 = replayed.column("controller.paddle_x_m");
+    const auto& u1 = replayed.column("controller.paddle_u_m_s");
+    result.steps = static_cast<std::size_t>(master.steps_taken());
+    result.end_s = cosim::to_seconds(end);
+    result.identical = replayed.t_s.size() == run.exchange.t_s.size();
+    for (std::size_t i = 0; i < std::min(x0.size(), x1.size()); ++i) {
+      result.paddle_x_max_abs_difference_m = std::max(result.paddle_x_max_abs_difference_m, std::abs(x1[i] - x0[i]));
+      result.paddle_u_max_abs_difference_m_s =
+          std::max(result.paddle_u_max_abs_difference_m_s, std::abs(u1[i] - u0[i]));
+      result.identical = result.identical && replayed.t_s[i] == run.exchange.t_s[i] && x1[i] == x0[i] && u1[i] == u0[i];
+    }
+  } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    summary["error"] = e.what();
+    write_file_atomically(summary_file, summary.dump(2) + "\n");
+    throw;
   }
-  const nlohmann::json summary{
-      {"coflume_version", std::string(version())},
-      {"source_run", fs::absolute(options.run_dir).string()},
-      {"gauge_signal", run.gauge_column},
-      {"controller_scene", fs::absolute(scene_path).string()},
-      {"coupling_algorithm", run.scene.coupling.algorithm},
-      {"steps", result.steps},
-      {"end_s", result.end_s},
-      {"paddle_x_max_abs_difference_m", result.paddle_x_max_abs_difference_m},
-      {"paddle_u_max_abs_difference_m_s", result.paddle_u_max_abs_difference_m_s},
-      {"identical_to_record", result.identical},
-      {"note", "open loop: the controller answers the recorded gauge signal, not the waves it would make itself"}};
-  write_file_atomically(options.out_dir / "replay.json", summary.dump(2) + "\n");
+  summary["status"] = "completed";
+  summary["steps"] = result.steps;
+  summary["end_s"] = result.end_s;
+  summary["source_partial"] = result.end_s < run.scene.end_time_s;
+  summary["paddle_x_max_abs_difference_m"] = result.paddle_x_max_abs_difference_m;
+  summary["paddle_u_max_abs_difference_m_s"] = result.paddle_u_max_abs_difference_m_s;
+  summary["identical_to_record"] = result.identical;
+  write_file_atomically(summary_file, summary.dump(2) + "\n");
   return result;
 }
 

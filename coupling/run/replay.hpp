@@ -12,7 +12,9 @@
 // it), which the paddle's own motion changes little; docs/coupling.md, "Replaying a gauge record".
 //
 // Output folder: exchange.csv/.h5 (the replayed signals, as in a run), controller_scene.yaml (a copy
-// of the scene the controller came from), replay.json (the summary below).
+// of the scene the controller came from), replay.json (status running/completed/failed with the
+// error, the source run's status and row count, whether the record ends before the run's end time,
+// and the comparison below). A record of a run still going is replayed as far as it is written.
 
 #include <cstddef>
 #include <filesystem>
@@ -35,9 +37,12 @@ struct ReplayResult {
   bool identical = false;                      // every replayed x and u equal to the record's, bit for bit
 };
 
-// Throws scene::SceneError for a bad controller scene, OutputFolderError for a refused folder, and
-// std::runtime_error for a run that cannot be replayed (no controller, an exchange recorded every
-// n > 1 steps, a gauge distance that differs from the run's); all before anything is written.
+// Refusals, all before anything is written: scene::SceneError for a bad controller scene;
+// OutputFolderError for a non-empty folder without `overwrite`, or one that holds the run or the
+// controller scene; std::runtime_error for a run that cannot be replayed (no controller, an exchange
+// recorded every n > 1 steps, an absorption gauge elsewhere than the run's, a missing or short
+// exchange.h5). Errors of the controller while replaying (std::exception) leave replay.json with
+// status "failed" and the error.
 ReplayResult replay_controller(const ReplayOptions& options);
 
 }  // namespace coflume::run

@@ -271,7 +271,8 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
   prepare_output_folder(options.out_dir, options.overwrite);
   fs::copy_file(scene.source_file, options.out_dir / "scene.yaml");
   json manifest{{"coflume_version", std::string(version())},
-                {"scene", {{"name", scene.name}, {"source_file", scene.source_file}}},
+                {"scene", {{"name", scene.name}, {"source_file", scene.source_file},
+                           {"source_file_absolute", fs::absolute(scene.source_file).string()}}},
                 {"fluid", scene.fluid},
                 {"started_utc", utc_now()},
                 {"machine", machine_description()},

@@ -123,14 +123,58 @@ TEST(Replay, RefusesADecimatedExchangeBeforeWritingAnything) {
 
 TEST(Replay, RefusesAControllerWhoseGaugeIsElsewhere) {
   const fs::path root = fresh_dir("gauge");
-  const fs::path moved = scene_variant(root, "moved.yaml", std::regex("gauge_distance_m: 0.05"), "gauge_distance_m: 0.1");
+  // The controller's gauge and the scene's paddle probe move together (the loader ties them).
+  const fs::path moved = scene_variant(root, "moved.yaml", std::regex("(gauge_distance_m|offset_m): 0.05"), "$1: 0.1");
+  ASSERT_NO_THROW(scene::load_scene(moved.string()));
   try {
     replay_controller({.run_dir = recorded_run(), .controller_scene = moved, .out_dir = root / "replay"});
     FAIL() << "a controller with another gauge distance was replayed";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("0.05 m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the run measured at 0.05 m"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(root / "replay"));
+}
+
+TEST(Replay, NeverOverwritesTheRunItReads) {
+  const fs::path root = fresh_dir("overwrite_run");
+  const fs::path run = root / "run";
+  run_scene(scene::load_scene((kScenes / "tiny_paddle_flume.yaml").string()),
+            {.out_dir = run, .threads = 1, .quiet = true, .stop_after_steps = 20});
+  for (const fs::path& out : {run, root, run / "."}) {
+    EXPECT_THROW(replay_controller({.run_dir = run, .out_dir = out, .overwrite = true}), OutputFolderError) << out;
+    EXPECT_TRUE(fs::exists(run / "exchange.h5")) << out;
+  }
+  // A folder inside the run is fine: the run is only read.
+  EXPECT_NO_THROW(replay_controller({.run_dir = run, .out_dir = run / "replay"}));
+  const auto summary = nlohmann::json::parse(std::ifstream(run / "replay" / "replay.json"));
+  EXPECT_TRUE(summary.at("source_partial").get<bool>());  // the run stopped after 20 steps
+  EXPECT_EQ(summary.at("source_run_status"), "stopped");
+}
+
+// An FMU controller given by a path relative to the scene file: the replay finds it as the run did
+// (against the folder of the scene the run started from, not the run folder) and reproduces the
+// paddle of the FMU-driven run (linear fluid, fixed steps) bit for bit.
+TEST(Replay, AnFmuControllerWithARelativePathReplaysBitForBit) {
+  const fs::path root = fresh_dir("fmu");
+  fs::create_directories(root / "scenes");
+  fs::copy_file(fs::path(COFLUME_BINARY_DIR) / "coflume_piston_controller.fmu", root / "scenes" / "controller.fmu");
+  const fs::path scene_file = root / "scenes" / "fmu.yaml";
+  std::ofstream(scene_file) << R"(name: replay_fmu
+end_time_s: 4.0
+fluid: linear
+linear_flume: {depth_m: 0.5, length_m: 8.0, mode_count: 400, max_step_s: 0.016}
+controller_fmu: {path: controller.fmu}
+probes:
+  - {name: eta_paddle, kind: paddle_surface_elevation, offset_m: 0.0}
+output: {probe_interval_s: 0.016}
+)";
+  run_scene(scene::load_scene(scene_file.string()), {.out_dir = root / "run", .quiet = true});
+  const ReplayResult r = replay_controller({.run_dir = root / "run", .out_dir = root / "replay"});
+  EXPECT_TRUE(r.identical);
+  EXPECT_GT(r.steps, 200u);
+  const auto summary = nlohmann::json::parse(std::ifstream(root / "replay" / "replay.json"));
+  EXPECT_EQ(summary.at("status"), "completed");
+  EXPECT_FALSE(summary.at("source_partial").get<bool>());
 }
 
 TEST(Replay, RefusesAFolderThatIsNotEmpty) {
@@ -149,13 +193,17 @@ TEST(PlaybackComponent, AStepOffTheRecordedGridIsAnError) {
   p.exit_initialisation();
   EXPECT_EQ(p.next_stable_step(), to_duration(0.1));
   p.do_step(time_zero, to_duration(0.1));
-  EXPECT_EQ(p.get_real(10), 2.0);
+  EXPECT_EQ(p.get_real(1), 2.0);
   EXPECT_EQ(p.next_stable_step(), to_duration(0.2));
   const std::vector<std::uint8_t> saved = p.get_state();
   p.do_step(to_time_point(0.1), to_duration(0.2));
-  EXPECT_EQ(p.get_real(10), 3.0);
+  EXPECT_EQ(p.get_real(1), 3.0);
   p.set_state(saved);
-  EXPECT_EQ(p.get_real(10), 2.0);
+  EXPECT_EQ(p.get_real(1), 2.0);
+  // A state cut short is refused and leaves the component as it was.
+  const std::vector<std::uint8_t> cut(saved.begin(), saved.begin() + 4);
+  EXPECT_THROW(p.set_state(cut), std::exception);
+  EXPECT_EQ(p.get_real(1), 2.0);
   EXPECT_THROW(p.do_step(to_time_point(0.1), to_duration(0.15)), ComponentError);
 }
 

@@ -101,17 +101,29 @@ TEST(FlumeCommand, BadSceneExitsNonZeroNamingFileAndLineAndWritesNothing) {
   EXPECT_NE(message.find(bad + ":11: key 'd0_m'"), std::string::npos) << message;
 }
 
-// flume starts itself again with OMP_WAIT_POLICY=passive unless the user chose a policy
-// (coupling/app/main.cpp), and the manifest says which policy the run had.
+// flume starts itself again with OMP_WAIT_POLICY=passive unless the user set it or GOMP_SPINCOUNT
+// (coupling/app/main.cpp). libgomp itself says what it runs with (OMP_DISPLAY_ENV=verbose: the spin
+// count it derived; the last report is the process that ran), and the manifest records the setting.
 TEST(FlumeCommand, WaitsPassivelyUnlessTheUserChoseAnOpenMpWaitPolicy) {
-  for (const auto& [env, expected] : {std::pair<std::string, std::string>{"env -u OMP_WAIT_POLICY ", "passive"},
-                                      {"env OMP_WAIT_POLICY=active ", "active"}}) {
-    const fs::path out = fresh_dir("wait_policy_" + expected);
-    const int rc = std::system((env + kFlume + " run " + kTiny + " --out " + out.string() + " 2>/dev/null").c_str());
-    ASSERT_EQ(rc, 0) << env;
+  struct Case {
+    std::string env, manifest_policy, spin_count;
+  };
+  for (const Case& c : {Case{"env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT", "passive", "'0'"},
+                        Case{"env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active", "active", "'30000000000'"},
+                        Case{"env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=300000", "libgomp default", "'300000'"}}) {
+    const fs::path err = fresh_dir("wait_policy_display.txt");
+    ASSERT_EQ(std::system((c.env + " OMP_DISPLAY_ENV=verbose " + kFlume + " --version > /dev/null 2> " + err.string()).c_str()), 0);
+    std::ifstream in(err);
+    const std::string display((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t last = display.rfind("GOMP_SPINCOUNT = ");
+    ASSERT_NE(last, std::string::npos) << c.env << "\n" << display;
+    EXPECT_EQ(display.substr(last, display.find('\n', last) - last), "GOMP_SPINCOUNT = " + c.spin_count) << c.env;
+
+    const fs::path out = fresh_dir("wait_policy_run");
+    ASSERT_EQ(std::system((c.env + " " + kFlume + " run " + kTiny + " --out " + out.string() + " 2>/dev/null").c_str()), 0);
     nlohmann::json m;
     std::ifstream(out / "manifest.json") >> m;
-    EXPECT_EQ(m["machine"]["omp_wait_policy"], expected) << env;
+    EXPECT_EQ(m["machine"]["omp_wait_policy"], c.manifest_policy) << c.env;
   }
 }
 
