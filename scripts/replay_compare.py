@@ -36,9 +36,13 @@ def main():
     stroke = piston_stroke_m(a.target_height_m, a.period_s, a.depth_m)
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for spec in a.folders:
-        folder, _, label = spec.partition("=")
+        folder, _, label = (spec, "", "") if os.path.isdir(spec) else spec.partition("=")
         (t, mean), _ = paddle_mean(folder, a.period_s)
         after = t >= a.from_s
+        if not after.any():
+            print(f"{label or folder}: the record ends at {t[-1]:.1f} s, before --from-s {a.from_s:g} s")
+            ax.plot(t, mean * 1e3, lw=1.2, label=f"{label or folder}: ends before {a.from_s:g} s")
+            continue
         i = np.argmax(np.abs(mean[after]))
         worst = abs(mean[after][i])
         print(f"{label or folder}: largest |mean| from {a.from_s:g} s = {worst * 1e3:.2f} mm at "
