@@ -12,7 +12,7 @@ incident height is skipped: for a `flume replay` folder, which has the paddle's 
 Usage:
   /usr/bin/python3 scripts/semi_infinite_analyse.py RUN_DIR [--contrast RUN_DIR] [--flume build/flume]
       [--period-s 1.3] [--target-height-m 0.10] [--from-s 10] [--png docs/img/semi_infinite_sph.png]
-      [--paddle-only]
+      [--paddle-only] [--stride-periods 1] [--title TEXT]
 Writes the PNG and RUN_DIR/semi_infinite_acceptance.json, and prints the verdict.
 """
 import argparse
@@ -55,13 +55,13 @@ def paddle_mean(run_dir, period_s):
     return (grid[n // 2: n // 2 + len(mean)], mean), (t_x, x)
 
 
-def analyse(flume, run_dir, period_s, target_m, from_s, depth_m, paddle_only=False):
+def analyse(flume, run_dir, period_s, target_m, from_s, depth_m, paddle_only=False, stride_periods=1):
     (t_mean, mean), (t_x, x) = paddle_mean(run_dir, period_s)
     t_end = t_x[-1]
     windows = []
     if not paddle_only:
         t_end = read_csv(os.path.join(run_dir, "probes.csv"))["t_s"][-1]
-        for t0 in np.arange(0.0, t_end - 2 * period_s + 1e-9, period_s):
+        for t0 in np.arange(0.0, t_end - 2 * period_s + 1e-9, stride_periods * period_s):
             h, refl = incident_height(flume, run_dir, period_s, t0, t0 + 2 * period_s)
             windows.append((t0 + period_s, h, refl))
     windows = np.array(windows).reshape(-1, 3)
@@ -110,13 +110,16 @@ def main():
     p.add_argument("--png", default="docs/img/semi_infinite_sph.png")
     p.add_argument("--paddle-only", action="store_true",
                    help="skip the incident height (a `flume replay` folder has no probes)")
+    p.add_argument("--stride-periods", type=int, default=1,
+                   help="periods between the starts of the two-period windows (1: every period)")
+    p.add_argument("--title", default="Semi-infinite flume in SPH (H/d0 = 10): absorbing piston against a reflecting wall")
     a = p.parse_args()
 
     runs = [(a.run, "absorption on")] + ([(a.contrast, "absorption off")] if a.contrast else [])
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
     for run_dir, label in runs:
         result, windows, (t_mean, mean), (t_x, x) = analyse(a.flume, run_dir, a.period_s, a.target_height_m, a.from_s,
-                                                           a.depth_m, a.paddle_only)
+                                                           a.depth_m, a.paddle_only, a.stride_periods)
         with open(os.path.join(run_dir, "semi_infinite_acceptance.json"), "w") as f:
             json.dump(result, f, indent=2)
         print(json.dumps(result, indent=2))
@@ -133,7 +136,7 @@ def main():
     ax[1].set_xlabel("t [s]")
     ax[0].legend(fontsize=8)
     ax[1].legend(fontsize=8)
-    ax[0].set_title("Semi-infinite flume in SPH (H/d0 = 10): absorbing piston against a reflecting wall")
+    ax[0].set_title(a.title)
     os.makedirs(os.path.dirname(a.png) or ".", exist_ok=True)
     fig.tight_layout()
     fig.savefig(a.png, dpi=110)
