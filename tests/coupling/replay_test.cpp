@@ -17,7 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
+#include <utility>
+#include <vector>
 #include <string>
 
 namespace coflume::run {
@@ -34,15 +35,19 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-// The tiny paddle flume (0.3 s, variable SPH step) with `edit` applied to its text.
-fs::path scene_variant(const fs::path& dir, const std::string& name, const std::regex& pattern,
-                       const std::string& replacement) {
+// The tiny paddle flume (0.3 s, variable SPH step) with each {from, to} edit applied to its text
+// (every occurrence; each must occur).
+fs::path scene_variant(const fs::path& dir, const std::string& name,
+                       const std::vector<std::pair<std::string, std::string>>& edits) {
   std::ifstream in(kScenes / "tiny_paddle_flume.yaml");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string edited = std::regex_replace(text, pattern, replacement);
-  EXPECT_NE(edited, text) << "the edit changed nothing";
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : edits) {
+    std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the scene";
+    for (; at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  }
   const fs::path p = dir / name;
-  std::ofstream(p) << edited;
+  std::ofstream(p) << text;
   return p;
 }
 
@@ -82,8 +87,7 @@ TEST(Replay, TheRunsOwnControllerReproducesTheRecordedPaddleBitForBit) {
 
 TEST(Replay, AnotherControllerAnswersTheRecordedGaugeAsItWouldDrivenDirectly) {
   const fs::path root = fresh_dir("other");
-  const fs::path variant = scene_variant(root, "fast_drift.yaml", std::regex("corner_period_s: 20.0"),
-                                         "corner_period_s: 2.0");
+  const fs::path variant = scene_variant(root, "fast_drift.yaml", {{"corner_period_s: 20.0", "corner_period_s: 2.0"}});
   const ReplayResult r = replay_controller({.run_dir = recorded_run(), .controller_scene = variant,
                                             .out_dir = root / "replay"});
   EXPECT_FALSE(r.identical);
@@ -109,8 +113,7 @@ TEST(Replay, AnotherControllerAnswersTheRecordedGaugeAsItWouldDrivenDirectly) {
 
 TEST(Replay, RefusesADecimatedExchangeBeforeWritingAnything) {
   const fs::path root = fresh_dir("decimated");
-  const fs::path decimated = scene_variant(root, "decimated.yaml", std::regex("\noutput:"),
-                                           "\ncoupling: {record_every_n_steps: 2}\noutput:");
+  const fs::path decimated = scene_variant(root, "decimated.yaml", {{"\noutput:", "\ncoupling: {record_every_n_steps: 2}\noutput:"}});
   run_scene(scene::load_scene(decimated.string()), {.out_dir = root / "run", .threads = 1, .quiet = true});
   try {
     replay_controller({.run_dir = root / "run", .out_dir = root / "replay"});
@@ -124,7 +127,8 @@ TEST(Replay, RefusesADecimatedExchangeBeforeWritingAnything) {
 TEST(Replay, RefusesAControllerWhoseGaugeIsElsewhere) {
   const fs::path root = fresh_dir("gauge");
   // The controller's gauge and the scene's paddle probe move together (the loader ties them).
-  const fs::path moved = scene_variant(root, "moved.yaml", std::regex("(gauge_distance_m|offset_m): 0.05"), "$1: 0.1");
+  const fs::path moved = scene_variant(root, "moved.yaml", {{"gauge_distance_m: 0.05", "gauge_distance_m: 0.1"},
+                                                                     {"offset_m: 0.05", "offset_m: 0.1"}});
   ASSERT_NO_THROW(scene::load_scene(moved.string()));
   try {
     replay_controller({.run_dir = recorded_run(), .controller_scene = moved, .out_dir = root / "replay"});
