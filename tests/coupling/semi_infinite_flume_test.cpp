@@ -24,8 +24,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOver300Periods) {
-  const std::string path = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear.yaml";
+// The case's surrogate scene: linear.yaml (PI corner 9.75 s) or linear_c78.yaml (7.8 s, the loop of
+// the SPH run that meets both targets, sph_repulsive_corrected_h13_node_ramp26_c78.yaml).
+class SemiInfiniteFlume : public ::testing::TestWithParam<const char*> {};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SemiInfiniteFlume, ::testing::Values("linear", "linear_c78"));
+
+TEST_P(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOver300Periods) {
+  const std::string path =
+      std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/" + GetParam() + ".yaml";
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -34,7 +41,7 @@ TEST(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOver3
       std::regex_replace(text.str(), std::regex("end_time_s: 1300.0"), "end_time_s: 390.0");
   scene::Scene s = scene::load_scene_text(shorter, path);
   ASSERT_DOUBLE_EQ(s.end_time_s, 390.0);
-  const fs::path out = fs::temp_directory_path() / "coflume_semi_infinite_linear";
+  const fs::path out = fs::temp_directory_path() / (std::string("coflume_semi_infinite_") + GetParam());
   run_scene(s, {.out_dir = out, .overwrite = true, .quiet = true});
 
   const io::TimeSeries probes = io::read_csv_time_series(out / "probes.csv");
@@ -82,8 +89,8 @@ TEST(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOver3
     if (i + 1 >= per_period && diag.t_s[i + 1 - per_period] >= 10.0)
       worst = std::max(worst, std::abs(window / static_cast<double>(per_period)));
   }
-  std::printf("[semi-infinite linear] paddle one-period mean after 10 s: at most %.4f m = %.2f %% of S\n",
-              worst, 100.0 * worst / stroke_m);
+  std::printf("[semi-infinite %s] paddle one-period mean after 10 s: at most %.4f m = %.2f %% of S\n",
+              GetParam(), worst, 100.0 * worst / stroke_m);
   EXPECT_LT(worst, 0.05 * stroke_m);
 }
 
