@@ -15,6 +15,8 @@
 // of the scene the controller came from), replay.json (status running/completed/failed with the
 // error, the source run's status and row count, whether the record ends before the run's end time,
 // and the comparison below). A record of a run still going is replayed as far as it is written.
+// The coupling order (Gauss-Seidel or Jacobi) is the run's; only the controller (or controller_fmu)
+// block and the paddle probe of the controller scene are used, the rest of that scene is ignored.
 
 #include <cstddef>
 #include <filesystem>
