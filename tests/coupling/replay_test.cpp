@@ -12,6 +12,7 @@
 #include "wavemaker/piston_controller.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include <utility>
 #include <vector>
 #include <string>
+#include <system_error>
 
 namespace coflume::run {
 namespace {
@@ -28,10 +30,24 @@ namespace fs = std::filesystem;
 
 const fs::path kScenes = fs::path(COFLUME_SOURCE_DIR) / "tests/coupling/scenes";
 
+// ctest runs each test in its own process, several at once: every process records its own run in
+// folders of its own, so that no test clears a folder another process is writing. They are removed
+// when the process ends.
+struct ScratchFolders {
+  std::vector<fs::path> made;
+  ~ScratchFolders() {
+    std::error_code ignored;
+    for (const fs::path& d : made) fs::remove_all(d, ignored);
+  }
+};
+
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("coflume_replay_test_" + name);
+  static ScratchFolders scratch;
+  const fs::path d =
+      fs::temp_directory_path() / ("coflume_replay_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
+  scratch.made.push_back(d);
   return d;
 }
 
