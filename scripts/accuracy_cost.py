@@ -367,9 +367,10 @@ def height_errors(study, results):
     th = lnec_scene.WAVE_HEIGHT_M
     for r in results:
         if "wave_heights" not in r:
-            # A stored entry that kept only its height errors: the one against the finest run holds
-            # only while that run is still the finest.
-            if finest is None or r.get("finest") != finest["name"]:
+            # A stored entry that kept only its height errors: the one against the finest run keeps
+            # the name of the run it was measured against (r["finest"]), which the page shows when a
+            # finer run has completed since.
+            if finest is None or r.get("finest") is None or r["name"] == finest["name"]:
                 r["height_error_vs_finest"] = float("nan")
             continue
         e_th, e_fine = [], []
@@ -675,7 +676,8 @@ def write_doc(path, results, finest, figs, study, store=None):
     L.append("**Errors.** `err Wn`: cumulative overtopping after wave n against the experiment (Table 2 of the "
              "study; waves separated as in `scripts/lnec_analyse.py`). `dH fine`: mean |relative difference| of the "
              "mean zero-up-crossing wave height at G1-G3 from the finest completed full run "
-             f"({finest['name'] if finest else 'none'}), `dH th`: the same against H = 0.14 m (Stokes 2nd order keeps "
+             f"({finest['name'] if finest else 'none'}; a stored point that kept only this error, not its heights, "
+             "shows it against the run that was finest when it was collected, named in brackets), `dH th`: the same against H = 0.14 m (Stokes 2nd order keeps "
              "the crest-to-trough height H; the crest and trough asymmetry is in the gauge plot), in the window from "
              "the front's arrival at the group velocity plus the ramp, for two periods (at G2-G3 the structure's "
              "reflection already overlaps: no reflection-free window exists there).\n")
@@ -702,6 +704,8 @@ def write_doc(path, results, finest, figs, study, store=None):
         mdt = f"{r['mean_dt_s']:.2e}" if r.get("mean_dt_s") else "-"
         full = fmt_time(r.get("full_wall_time_s")) + (" (extrapolated)" if r["extrapolated"] else "")
         dhf = f"{100 * r['height_error_vs_finest']:.1f}%" if np.isfinite(r.get("height_error_vs_finest", np.nan)) else "-"
+        if dhf != "-" and finest and r.get("finest") != finest["name"]:
+            dhf += f" (vs {r['finest']})"
         dht = f"{100 * r['height_error_vs_theory']:.1f}%" if np.isfinite(r.get("height_error_vs_theory", np.nan)) else "-"
         status = r["status"] if r["status"] != "running" else "unfinished"
         if r["partial"]:

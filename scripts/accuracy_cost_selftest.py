@@ -104,6 +104,20 @@ def store_rules():
     check(finest["name"] == "res_H30" and math.isnan(results[0]["height_error_vs_finest"])
           and results[0]["height_error_vs_theory"] == 0.0,
           "a finest run without per-gauge heights gives NaN against it and the theory error still")
+    # A finer run completes after the stored points were collected: a stored point without heights
+    # keeps its error against the run it was measured against, and says which; the new finest run's
+    # own stored error (measured when another run was finest) is dropped.
+    results = [{**pts["res_H20"], "status": "completed", "from_store": True, "height_error_vs_finest": 0.044,
+                "finest": "res_H30"},
+               {**pts["res_H30"], "status": "completed", "from_store": True, "height_error_vs_finest": float("nan"),
+                "finest": "res_H30"},
+               {**pts["res_H40"], "status": "completed", "wave_heights": heights, "height_error_vs_finest": 0.02,
+                "finest": "res_H30"}]
+    finest = ac.height_errors("/nonexistent", results)
+    check(finest["name"] == "res_H40" and results[0]["height_error_vs_finest"] == 0.044
+          and results[0]["finest"] == "res_H30" and math.isnan(results[2]["height_error_vs_finest"])
+          and results[2]["finest"] == "res_H40",
+          "a stored height error keeps the run it was measured against once a finer run completes")
 
 
 def point_command_states():
