@@ -43,9 +43,7 @@ struct RecordedRun {
 };
 
 const scene::ProbeRequest& paddle_gauge(const scene::Scene& s) {
-  // A scene with a controller has exactly this probe (the loader refuses it otherwise).
-  return *std::find_if(s.probes.begin(), s.probes.end(),
-                       [](const scene::ProbeRequest& p) { return p.kind == "paddle_surface_elevation"; });
+  return *scene::find_absorption_gauge(s.probes);  // a scene with a controller has one (the loader checks)
 }
 
 RecordedRun read_recorded_run(const fs::path& dir) {

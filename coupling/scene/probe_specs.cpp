@@ -1,5 +1,7 @@
 #include "coupling/scene/scene.hpp"
 
+#include <algorithm>
+
 namespace coflume::scene {
 
 namespace {
@@ -18,6 +20,12 @@ sph::ProbeSpec to_spec(const ProbeRequest& p, const Scene& s) {
   throw std::logic_error("probe kind '" + p.kind + "' has no SPH probe");
 }
 }  // namespace
+
+const ProbeRequest* find_absorption_gauge(const std::vector<ProbeRequest>& probes) {
+  const auto gauge = std::find_if(probes.begin(), probes.end(),
+                                  [](const ProbeRequest& p) { return p.kind == "paddle_surface_elevation"; });
+  return gauge == probes.end() ? nullptr : &*gauge;
+}
 
 std::vector<sph::ProbeSpec> probe_specs(const Scene& scene) {
   std::vector<sph::ProbeSpec> specs;

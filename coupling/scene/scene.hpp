@@ -96,6 +96,11 @@ Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::str
 // offending wall or fill.
 sph::FluidSetup build_fluid_setup(const Scene& scene);
 
+// A scene's absorption gauge, the probe a controller measures at: the first
+// paddle_surface_elevation probe (the linear fluid admits only one; an SPH scene records any others
+// as plain probes). nullptr when the scene has none; the loader requires one for a controller.
+const ProbeRequest* find_absorption_gauge(const std::vector<ProbeRequest>& probes);
+
 // The scene's probes as the SPH probe library's specs (sph/probes/probe.hpp), in scene order; the
 // surface searches span the domain's z range.
 std::vector<sph::ProbeSpec> probe_specs(const Scene& scene);

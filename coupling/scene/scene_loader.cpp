@@ -35,13 +35,12 @@ double default_depth_ref(const SceneInput& in) {
   return in.still_water_level_m - z_low;
 }
 
-// The probe a controller (built in or FMU) measures at: the scene's paddle_surface_elevation
-// probe, its absorption gauge. `key` names the controller section in the error.
+// The probe a controller (built in or FMU) measures at, find_absorption_gauge's, which it must
+// have. `key` names the controller section in the error.
 const ProbeRequest& absorption_gauge(const Scene& s, const std::string& file, const YAML::Node& node,
                                      const std::string& key) {
-  const auto gauge = std::find_if(s.probes.begin(), s.probes.end(),
-                                  [](const ProbeRequest& p) { return p.kind == "paddle_surface_elevation"; });
-  if (gauge == s.probes.end())
+  const ProbeRequest* gauge = find_absorption_gauge(s.probes);
+  if (!gauge)
     throw SceneError(file, line_of(node), key,
                      "a controller needs a paddle_surface_elevation probe (its absorption gauge)");
   return *gauge;

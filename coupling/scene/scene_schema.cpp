@@ -390,7 +390,10 @@ Section<CouplingRequest> coupling_section() {
 }
 
 Section<LinearFlumeRequest> linear_flume_section() {
-  return Section<LinearFlumeRequest>("linear_flume", "The modal linear flume: piston at x = 0, a fully reflecting wall at x = length_m (THEORY.md section 4).")
+  return Section<LinearFlumeRequest>("linear_flume",
+                                     "The modal linear flume: piston at x = 0, a fully reflecting wall at x = length_m "
+                                     "(THEORY.md section 4). Its probes: surface_elevation at any x_m in the flume, and "
+                                     "one paddle_surface_elevation, the absorption gauge.")
       .real("depth_m", &LinearFlumeRequest::depth_m, "m", std::nullopt, Bounds::positive(),
             "still-water depth")
       .real("length_m", &LinearFlumeRequest::length_m, "m", std::nullopt, Bounds::positive(),
@@ -428,12 +431,17 @@ bool inside(const sph::Domain& d, const sph::Vec2& p) {
 // The linear flume has no geometry: only elevation probes along [0, length].
 void check_linear_scene(const SceneInput& s, const YAML::Node& root, const LoadContext& ctx) {
   std::set<std::string> probe_names;
+  const ProbeRequest* gauge = find_absorption_gauge(s.probes);
   for (std::size_t i = 0; i < s.probes.size(); ++i) {
     const ProbeRequest& p = s.probes[i];
     const YAML::Node node = root["probes"][i];
     const std::string path = fmt::format("probes[{}]", i);
     if (!probe_names.insert(p.name).second)
       ctx.fail(node["name"], path + ".name", "expected a unique probe name; '" + p.name + "' is used twice");
+    if (p.kind == "paddle_surface_elevation" && &p != gauge)
+      ctx.fail(node["kind"], path + ".kind",
+               "the linear fluid measures at one absorption gauge, '" + gauge->name +
+                   "'; expected one paddle_surface_elevation probe, got a second");
     if (p.kind != "surface_elevation" && p.kind != "paddle_surface_elevation")
       ctx.fail(node["kind"], path + ".kind",
                "the linear fluid has only surface_elevation and paddle_surface_elevation probes, got '" +
