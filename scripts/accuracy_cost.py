@@ -703,6 +703,8 @@ def write_doc(path, results, finest, figs, study, store=None):
                     errs[k] = f"{100 * row['error_vs_experiment']:+.0f}%*"
         mdt = f"{r['mean_dt_s']:.2e}" if r.get("mean_dt_s") else "-"
         full = fmt_time(r.get("full_wall_time_s")) + (" (extrapolated)" if r["extrapolated"] else "")
+        if (r.get("threads") or 1) > 1:
+            full += f" ({r['threads']} threads)"
         dhf = f"{100 * r['height_error_vs_finest']:.1f}%" if np.isfinite(r.get("height_error_vs_finest", np.nan)) else "-"
         if dhf != "-" and finest and r.get("finest") != finest["name"]:
             dhf += f" (vs {r['finest']})"
@@ -722,12 +724,24 @@ def write_doc(path, results, finest, figs, study, store=None):
     L.append("`*`: from an unfinished run, a wave that ended before the run was stopped.\n")
     fit = figs.get("fit")
     if fit:
+        multi = [f"{r['name']} ({r['threads']} threads)" for r in results
+                 if r["kind"] == "resolution" and r.get("full_wall_time_s") and (r.get("threads") or 1) > 1]
+        note = (f" Not all points ran on one thread: {', '.join(multi)}; their wall time is fitted as measured, so "
+                "the exponent is lower than one thread would give." if multi else "")
         L.append(f"**Cost against resolution:** wall ~ (H/d0)^{fit['exponent']:.2f} over {fit['points']} points "
-                 "(measured and extrapolated together; N ~ (H/d0)^2 particles times steps ~ H/d0 gives 3 in theory).\n")
+                 "(measured and extrapolated together; N ~ (H/d0)^2 particles times steps ~ H/d0 gives 3 in theory)."
+                 f"{note}\n")
     L.append(f"![Pareto](img/{os.path.basename(figs['pareto'])})\n")
     L.append(f"![cost](img/{os.path.basename(figs['cost'])})\n")
     if "options" in figs:
         L.append(f"![options](img/{os.path.basename(figs['options'])})\n")
+    if finest and "overtopping" in finest:
+        e6 = finest["overtopping"][5]["error_vs_experiment"]
+        L.append(f"**The finest full run, {finest['name']} (H/d0 = {finest['h_over_d0']}):** cumulative overtopping "
+                 f"after W6 {100 * e6:+.1f} % of the experiment, W2-W6 {w2_w6(finest)} %: "
+                 + ("within 15 % after W6 and after each of W2-W6 (the target: met)." if within_target(finest)
+                    and abs(e6) <= 0.15 else "not within 15 % on all of W2-W6 (the target: not met).")
+                 + " The study's own SPH run was 8 % low after W6.\n")
     ok = [r for r in results if within_target(r)]
     if ok:
         best = min(ok, key=lambda r: r["wall_time_s"])
