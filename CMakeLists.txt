@@ -25,6 +25,12 @@ if(COFLUME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Compile options for the two solver libraries only (coflume_sph, coflume_wavemaker), placed after the
+# build type's flags so that they win. The sanitized CI build (scripts/test_sanitized.sh) compiles
+# everything at -O0, which halves the sanitized compile, and sets -O1 here: the tests spend their
+# time stepping these two libraries. Empty by default.
+set(COFLUME_SOLVER_COMPILE_OPTIONS "" CACHE STRING
+    "Extra compile options for coflume_sph and coflume_wavemaker (a ;-list), after the build type's flags")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

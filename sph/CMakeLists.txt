@@ -10,3 +10,4 @@ target_compile_options(coflume_sph PRIVATE $<$<CONFIG:Release>:-march=x86-64-v3>
 # boundary, so the note does not apply; the source pragmas cannot silence it, since g++ emits it at
 # code generation, outside their scope.
 target_compile_options(coflume_sph PRIVATE -Wno-psabi)
+target_compile_options(coflume_sph PRIVATE ${COFLUME_SOLVER_COMPILE_OPTIONS})

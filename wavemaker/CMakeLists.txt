@@ -4,3 +4,4 @@ file(GLOB_RECURSE COFLUME_WAVEMAKER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SO
 add_library(coflume_wavemaker STATIC ${COFLUME_WAVEMAKER_SOURCES})
 target_include_directories(coflume_wavemaker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coflume_wavemaker PUBLIC Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial)
+target_compile_options(coflume_wavemaker PRIVATE ${COFLUME_SOLVER_COMPILE_OPTIONS})
