@@ -27,8 +27,8 @@ if(COFLUME_SANITIZE)
 endif()
 # Compile options for the two solver libraries only (coflume_sph, coflume_wavemaker), placed after the
 # build type's flags so that they win. The sanitized CI build (scripts/test_sanitized.sh) compiles
-# everything at -O0, which halves the sanitized compile, and sets -O1 here: the tests spend their
-# time stepping these two libraries. Empty by default.
+# everything at -O0, which shortens its build by about a fifth, and sets -O1 here: the tests spend
+# their time stepping these two libraries. Empty by default.
 set(COFLUME_SOLVER_COMPILE_OPTIONS "" CACHE STRING
     "Extra compile options for coflume_sph and coflume_wavemaker (a ;-list), after the build type's flags")
 

@@ -739,8 +739,8 @@ def write_doc(path, results, finest, figs, study, store=None):
         e6 = finest["overtopping"][5]["error_vs_experiment"]
         L.append(f"**The finest full run, {finest['name']} (H/d0 = {finest['h_over_d0']}):** cumulative overtopping "
                  f"after W6 {100 * e6:+.1f} % of the experiment, W2-W6 {w2_w6(finest)} %: "
-                 + ("within 15 % after W6 and after each of W2-W6 (the target: met)." if within_target(finest)
-                    and abs(e6) <= 0.15 else "not within 15 % on all of W2-W6 (the target: not met).")
+                 + ("within 15 % after each of W2-W6, W6 included (the target: met)." if within_target(finest)
+                    else "not within 15 % on all of W2-W6 (the target: not met).")
                  + " The study's own SPH run was 8 % low after W6.\n")
     ok = [r for r in results if within_target(r)]
     if ok:
