@@ -135,7 +135,7 @@ FluidState::FluidState(FluidSetup s)
   if (phys.pair_arithmetic != "double" && phys.pair_arithmetic != "float")
     throw std::invalid_argument("pair_arithmetic: expected 'double' or 'float', got '" + phys.pair_arithmetic + "'");
   model.float_pairs = phys.pair_arithmetic == "float";
-  terms = IntegrationTerms{phys.xsph.enabled, dynamic, rho0, model.threads};
+  terms = IntegrationTerms{phys.xsph.enabled, dynamic, rho0};
 
   // Grid over the domain and every initial particle, cells of the kernel support.
   double x_lo = setup.domain.x_min_m, x_hi = setup.domain.x_max_m;
@@ -213,6 +213,8 @@ FluidState::FluidState(FluidSetup s)
 void FluidState::update_neighbour_lists() {
   sort_fluid_by_cell(model.grid, setup.domain, particles, fluid_cells, scratch, model.threads);
   sort_boundary_by_cell(model.grid, particles, boundary_cells, scratch, model.threads);
+  split_among_threads(model.grid, fluid_cells, boundary_cells, model.dynamic_boundary.has_value(),
+                      model.threads, split);
 }
 
 void FluidState::evaluate_rates_now() { limits = evaluate_rates(model, lists(), particles); }
@@ -245,11 +247,11 @@ void FluidState::step(double dt_s) {
   }
   std::visit(
       [&](const auto& scheme) {
-        save_step_start(terms, particles);
-        scheme.predict(terms, dt_s, particles);              // to t + dt/2 with the rates at t^n
+        save_step_start(terms, split, particles);
+        scheme.predict(terms, split, dt_s, particles);       // to t + dt/2 with the rates at t^n
         place_paddle(paddle.at(time_s + 0.5 * dt_s));
         evaluate_rates_now();                                // seed eqs. 8-9 at t + dt/2
-        scheme.correct(terms, dt_s, particles);              // to t + dt
+        scheme.correct(terms, split, dt_s, particles);       // to t + dt
       },
       integrator);
   paddle_now = paddle.end;

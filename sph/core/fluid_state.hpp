@@ -24,6 +24,7 @@ struct FluidState {
 
   ParticleStore particles;
   CellStarts fluid_cells, boundary_cells;
+  ThreadSplit split;   // each thread's columns and fluid particles, after every sort
   SortScratch scratch;
   TimeStepLimits limits;
 
@@ -37,12 +38,12 @@ struct FluidState {
   explicit FluidState(FluidSetup s);
 
   // Phases of a step (docs/physics.md).
-  void update_neighbour_lists();                   // cell-linked lists, particles sorted by cell
+  void update_neighbour_lists();                   // cell-linked lists, particles sorted by cell, split
   void evaluate_rates_now();                       // seed eqs. 8-9 (+ chosen terms) at this state
   void place_paddle(const PaddleMotion& motion);   // x = x_rest + X(t), u = U(t)
   void step(double dt_s);
 
-  NeighbourLists lists() const { return {&fluid_cells, &boundary_cells}; }
+  NeighbourLists lists() const { return {&fluid_cells, &boundary_cells, &split}; }
 };
 
 }  // namespace coflume::sph

@@ -28,13 +28,15 @@ PairFields pair_fields(const ParticleStore& ps) {
           sps ? ps.sps_xz.data() : nullptr, sps ? ps.sps_zz.data() : nullptr};
 }
 
-void apply_equation_of_state(const RateModel& model, ParticleStore& ps) {
-  const auto n = static_cast<std::ptrdiff_t>(ps.size);
-  const TaitEquationOfState eos = model.eos;
-  const bool boundary_pressure = model.dynamic_boundary.has_value();
-  const auto nf = static_cast<std::ptrdiff_t>(ps.fluid_count);
-#pragma omp parallel for schedule(static) num_threads(model.threads)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+namespace {
+
+// p and P/rho^2 of the particles [b, e). Not inlined into the share loop below: there g++ duplicated
+// the gamma = 7 branch of ratio_pow_gamma into the subtraction and contracted it into an FMA, which
+// changed the last bit of p against every earlier version (the results are still deterministic).
+[[gnu::noinline]] void pressures_of_range(const TaitEquationOfState& eos, bool boundary_pressure,
+                                          std::size_t b, std::size_t e, ParticleStore& ps) {
+  const std::size_t nf = ps.fluid_count;
+  for (std::size_t i = b; i < e; ++i) {
     const bool has_pressure = i < nf || boundary_pressure;
     const double p = has_pressure ? eos.pressure_pa(ps.rho[i]) : 0.0;
     ps.p[i] = p;
@@ -42,9 +44,22 @@ void apply_equation_of_state(const RateModel& model, ParticleStore& ps) {
   }
 }
 
+}  // namespace
+
+void apply_equation_of_state(const RateModel& model, const ThreadSplit& split, ParticleStore& ps) {
+  const TaitEquationOfState eos = model.eos;
+  const bool boundary_pressure = model.dynamic_boundary.has_value();
+  for_each_share(split, [&](int t) {
+    pressures_of_range(eos, boundary_pressure, split.fluid_start[t], split.fluid_start[t + 1], ps);
+    // The rest (lost fluid particles, then the boundary) in even shares.
+    const auto [b, e] = even_share(split.fluid_start.back(), ps.size, t, split.threads());
+    pressures_of_range(eos, boundary_pressure, b, e, ps);
+  });
+}
+
 TimeStepLimits evaluate_rates(const RateModel& model, const NeighbourLists& lists,
                               ParticleStore& ps) {
-  apply_equation_of_state(model, ps);
+  apply_equation_of_state(model, *lists.split, ps);
   // The passes with the scene's kernel, each kernel in its own unit (sph/core/rate_passes.hpp).
   return std::visit([&](const auto& kernel) { return evaluate_rates_with(model, kernel, lists, ps); },
                     model.kernel);

@@ -5,6 +5,7 @@
 #include "sph/core/cell_grid.hpp"
 #include "sph/core/pair_sums.hpp"
 #include "sph/core/particle_store.hpp"
+#include "sph/core/thread_split.hpp"
 #include "sph/physics/delta_sph.hpp"
 #include "sph/physics/dynamic_boundary.hpp"
 #include "sph/physics/kernel.hpp"
@@ -63,6 +64,7 @@ struct TimeStepLimits {
 struct NeighbourLists {
   const CellStarts* fluid = nullptr;     // fluid particles by cell (+ lost bucket)
   const CellStarts* boundary = nullptr;  // boundary particles by cell (indices from fluid_count)
+  const ThreadSplit* split = nullptr;    // the columns and fluid particles of each thread
 };
 
 // Phases: equation of state (eq. 11), density pass (eq. 9 [+ SPS stress, delta-SPH]), momentum pass
@@ -71,8 +73,8 @@ struct NeighbourLists {
 TimeStepLimits evaluate_rates(const RateModel& model, const NeighbourLists& lists,
                               ParticleStore& particles);
 
-// Applies the equation of state to every particle (p and P/rho^2).
-void apply_equation_of_state(const RateModel& model, ParticleStore& particles);
+// Applies the equation of state to every particle (p and P/rho^2), each thread to its share of split.
+void apply_equation_of_state(const RateModel& model, const ThreadSplit& split, ParticleStore& particles);
 
 PairFields pair_fields(const ParticleStore& particles);
 

@@ -258,12 +258,14 @@ void density_pass(const RateModel& m, const K& kernel, const NeighbourLists& lis
                   ParticleStore& ps) {
   const PassContext<K> c(m, kernel, lists, ps);
   const bool wide = m.lanes == LaneWidth::avx512;
-#pragma omp parallel for schedule(dynamic, 2) num_threads(m.threads)
-  for (int col = 0; col < m.grid.columns; ++col) {
-    if (m.float_pairs) density_column<FloatLanes8, K, kSps, kDelta, kCorrection>(c, col);
-    else if (wide) density_column_avx512<K, kSps, kDelta, kCorrection>(c, col);
-    else density_column<Lanes, K, kSps, kDelta, kCorrection>(c, col);
-  }
+  const ThreadSplit& split = *lists.split;
+  for_each_share(split, [&](int t) {
+    for (int col = split.column_start[t]; col < split.column_start[t + 1]; ++col) {
+      if (m.float_pairs) density_column<FloatLanes8, K, kSps, kDelta, kCorrection>(c, col);
+      else if (wide) density_column_avx512<K, kSps, kDelta, kCorrection>(c, col);
+      else density_column<Lanes, K, kSps, kDelta, kCorrection>(c, col);
+    }
+  });
 }
 
 // The density pass with its options as template arguments.
@@ -279,18 +281,22 @@ TimeStepLimits momentum_pass(const RateModel& m, const K& kernel, const Visc& vi
                              const NeighbourLists& lists, ParticleStore& ps) {
   const PassContext<K> c(m, kernel, lists, ps);
   const bool wide = m.lanes == LaneWidth::avx512;
+  const ThreadSplit& split = *lists.split;
   double dt_force = std::numeric_limits<double>::infinity();
   double dt_sound = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(dynamic, 2) num_threads(m.threads) \
-    reduction(min : dt_force, dt_sound)
-  for (int col = 0; col < m.grid.columns; ++col) {
-    DtLimits dt;
-    if (m.float_pairs) momentum_column<FloatLanes8, K, Visc>(c, visc, col, dt);
-    else if (wide) momentum_column_avx512<K, Visc>(c, visc, col, dt);
-    else momentum_column<Lanes, K, Visc>(c, visc, col, dt);
-    dt_force = std::min(dt_force, dt.force_s);
-    dt_sound = std::min(dt_sound, dt.sound_s);
-  }
+  for_each_share(split, [&](int t) {
+    DtLimits dt;   // the share's minima (a minimum is the same in any order)
+    for (int col = split.column_start[t]; col < split.column_start[t + 1]; ++col) {
+      if (m.float_pairs) momentum_column<FloatLanes8, K, Visc>(c, visc, col, dt);
+      else if (wide) momentum_column_avx512<K, Visc>(c, visc, col, dt);
+      else momentum_column<Lanes, K, Visc>(c, visc, col, dt);
+    }
+#pragma omp critical(coflume_momentum_dt)
+    {
+      dt_force = std::min(dt_force, dt.force_s);
+      dt_sound = std::min(dt_sound, dt.sound_s);
+    }
+  });
   return {dt_force, dt_sound};
 }
 
@@ -338,23 +344,17 @@ void xsph_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists,
   const std::uint32_t* fs = lists.fluid->start.data();
   const double support2 = kernel.support_m() * kernel.support_m();
   const Xsph xsph = *m.xsph;
-#pragma omp parallel for schedule(dynamic, 2) num_threads(m.threads)
-  for (int col = 0; col < grid.columns; ++col) {
-    for (int row = 0; row < grid.rows; ++row) {
-      const int cell = col * grid.rows + row;
-      for (std::uint32_t i = fs[cell]; i < fs[cell + 1]; ++i) {
-        const Gatherer a = gatherer_of(ps, i);
-        XsphSums sum;
-        for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
-          const XsphSums s = xsph_range<K>(kernel, xsph, f, a, b, e, support2);
-          sum.du += s.du;
-          sum.dw += s.dw;
-        });
-        ps.xsph_u[i] = static_cast<float>(sum.du);
-        ps.xsph_w[i] = static_cast<float>(sum.dw);
-      }
-    }
-  }
+  for_each_fluid_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
+    const Gatherer a = gatherer_of(ps, i);
+    XsphSums sum;
+    for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
+      const XsphSums s = xsph_range<K>(kernel, xsph, f, a, b, e, support2);
+      sum.du += s.du;
+      sum.dw += s.dw;
+    });
+    ps.xsph_u[i] = static_cast<float>(sum.du);
+    ps.xsph_w[i] = static_cast<float>(sum.dw);
+  });
 }
 
 

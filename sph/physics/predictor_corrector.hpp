@@ -9,11 +9,14 @@ namespace coflume::sph {
 
 struct ParticleStore;
 struct IntegrationTerms;
+struct ThreadSplit;
 
 struct PredictorCorrector {
   static constexpr const char* kName = "predictor_corrector";
-  void predict(const IntegrationTerms& terms, double dt_s, ParticleStore& particles) const;
-  void correct(const IntegrationTerms& terms, double dt_s, ParticleStore& particles) const;
+  void predict(const IntegrationTerms& terms, const ThreadSplit& split, double dt_s,
+               ParticleStore& particles) const;
+  void correct(const IntegrationTerms& terms, const ThreadSplit& split, double dt_s,
+               ParticleStore& particles) const;
 };
 
 }  // namespace coflume::sph

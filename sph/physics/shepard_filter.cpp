@@ -52,32 +52,25 @@ void ShepardFilter::apply(const RateModel& model, const NeighbourLists& lists,
         using K = std::decay_t<decltype(kernel)>;
         const PairFields& fields = f;  // named here: clang 14 cannot capture f in the lambda below
         const double support2 = kernel.support_m() * kernel.support_m();
-#pragma omp parallel for schedule(dynamic, 2) num_threads(model.threads)
-        for (int col = 0; col < grid.columns; ++col) {
-          for (int row = 0; row < grid.rows; ++row) {
-            const int cell = col * grid.rows + row;
-            for (std::uint32_t i = fs[cell]; i < fs[cell + 1]; ++i) {
-              if (!selected(model, lists, ps, i)) {
-                ps.rho0[i] = ps.rho[i];
-                continue;
-              }
-              const Gatherer a{ps.x[i], ps.z[i], ps.u[i], ps.w[i], ps.rho[i], 0.0};
-              ShepardSums sum;
-              const auto add = [&](std::uint32_t b, std::uint32_t e, int) {
-                const ShepardSums s = shepard_range<K>(kernel, fields, a, b, e, support2);
-                sum.mass_w += s.mass_w;
-                sum.volume_w += s.volume_w;
-              };
-              for_each_neighbour_range(grid, fs, col, row, add);
-              if (dynamic) for_each_neighbour_range(grid, bs, col, row, add);
-              ps.rho0[i] = sum.mass_w / sum.volume_w;
-            }
+        for_each_fluid_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
+          if (!selected(model, lists, ps, i)) {
+            ps.rho0[i] = ps.rho[i];
+            return;
           }
-        }
+          const Gatherer a{ps.x[i], ps.z[i], ps.u[i], ps.w[i], ps.rho[i], 0.0};
+          ShepardSums sum;
+          const auto add = [&](std::uint32_t b, std::uint32_t e, int) {
+            const ShepardSums s = shepard_range<K>(kernel, fields, a, b, e, support2);
+            sum.mass_w += s.mass_w;
+            sum.volume_w += s.volume_w;
+          };
+          for_each_neighbour_range(grid, fs, col, row, add);
+          if (dynamic) for_each_neighbour_range(grid, bs, col, row, add);
+          ps.rho0[i] = sum.mass_w / sum.volume_w;
+        });
       },
       model.kernel);
-  const auto n = static_cast<std::ptrdiff_t>(ps.fluid_active);
-  for (std::ptrdiff_t i = 0; i < n; ++i) ps.rho[i] = ps.rho0[i];
+  for_each_fluid_particle(*lists.split, [&](std::uint32_t i) { ps.rho[i] = ps.rho0[i]; });
 }
 
 }  // namespace coflume::sph

@@ -1,5 +1,6 @@
 #include "sph/physics/symplectic.hpp"
 
+#include "sph/core/thread_split.hpp"
 #include "sph/physics/time_integrator.hpp"
 
 #include <algorithm>
@@ -7,12 +8,11 @@
 
 namespace coflume::sph {
 
-void Symplectic::predict(const IntegrationTerms& terms, double dt_s, ParticleStore& ps) const {
+void Symplectic::predict(const IntegrationTerms& terms, const ThreadSplit& split,
+                         double dt_s, ParticleStore& ps) const {
   const double half = 0.5 * dt_s;
-  const auto nf = static_cast<std::ptrdiff_t>(ps.fluid_active);
   const bool xsph = terms.xsph;
-#pragma omp parallel for schedule(static) num_threads(terms.threads)
-  for (std::ptrdiff_t i = 0; i < nf; ++i) {
+  for_each_fluid_particle(split, [&](std::uint32_t i) {
     const double vx = ps.u0[i] + (xsph ? double(ps.xsph_u[i]) : 0.0);
     const double vz = ps.w0[i] + (xsph ? double(ps.xsph_w[i]) : 0.0);
     ps.x[i] = ps.x0[i] + half * vx;
@@ -20,7 +20,7 @@ void Symplectic::predict(const IntegrationTerms& terms, double dt_s, ParticleSto
     ps.u[i] = ps.u0[i] + half * double(ps.ax[i]);
     ps.w[i] = ps.w0[i] + half * double(ps.az[i]);
     ps.rho[i] = ps.rho0[i] + half * double(ps.drho[i]);
-  }
+  });
   if (terms.boundary_density) {
     for (std::size_t i = ps.fluid_count; i < ps.size; ++i) {
       ps.rho[i] = std::max(ps.rho0[i] + half * double(ps.drho[i]), terms.rho0_kg_m3);
@@ -28,11 +28,10 @@ void Symplectic::predict(const IntegrationTerms& terms, double dt_s, ParticleSto
   }
 }
 
-void Symplectic::correct(const IntegrationTerms& terms, double dt_s, ParticleStore& ps) const {
-  const auto nf = static_cast<std::ptrdiff_t>(ps.fluid_active);
+void Symplectic::correct(const IntegrationTerms& terms, const ThreadSplit& split,
+                         double dt_s, ParticleStore& ps) const {
   const bool xsph = terms.xsph;
-#pragma omp parallel for schedule(static) num_threads(terms.threads)
-  for (std::ptrdiff_t i = 0; i < nf; ++i) {
+  for_each_fluid_particle(split, [&](std::uint32_t i) {
     // Position Verlet: the force at the half step kicks the velocity over the whole step.
     const double u1 = ps.u0[i] + dt_s * double(ps.ax[i]);
     const double w1 = ps.w0[i] + dt_s * double(ps.az[i]);
@@ -44,7 +43,7 @@ void Symplectic::correct(const IntegrationTerms& terms, double dt_s, ParticleSto
     ps.w[i] = w1;
     const double eps = -double(ps.drho[i]) / ps.rho[i] * dt_s;
     ps.rho[i] = ps.rho0[i] * (2.0 - eps) / (2.0 + eps);
-  }
+  });
   if (terms.boundary_density) {
     for (std::size_t i = ps.fluid_count; i < ps.size; ++i) {
       const double eps = -double(ps.drho[i]) / ps.rho[i] * dt_s;

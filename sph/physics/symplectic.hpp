@@ -12,11 +12,14 @@ namespace coflume::sph {
 
 struct ParticleStore;
 struct IntegrationTerms;
+struct ThreadSplit;
 
 struct Symplectic {
   static constexpr const char* kName = "symplectic";
-  void predict(const IntegrationTerms& terms, double dt_s, ParticleStore& particles) const;
-  void correct(const IntegrationTerms& terms, double dt_s, ParticleStore& particles) const;
+  void predict(const IntegrationTerms& terms, const ThreadSplit& split, double dt_s,
+               ParticleStore& particles) const;
+  void correct(const IntegrationTerms& terms, const ThreadSplit& split, double dt_s,
+               ParticleStore& particles) const;
 };
 
 }  // namespace coflume::sph

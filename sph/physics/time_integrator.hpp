@@ -5,6 +5,7 @@
 // are imposed: walls fixed, the paddle moved by the solver).
 
 #include "sph/core/particle_store.hpp"
+#include "sph/core/thread_split.hpp"
 #include "sph/physics/predictor_corrector.hpp"
 #include "sph/physics/symplectic.hpp"
 
@@ -18,7 +19,6 @@ struct IntegrationTerms {
   bool xsph = false;                 // positions move with u + XSPH correction
   bool boundary_density = false;     // dynamic boundary: integrate boundary density
   double rho0_kg_m3 = 1000.0;        // dynamic boundary density floor
-  int threads = 1;
 };
 
 using TimeIntegrator = std::variant<PredictorCorrector, Symplectic>;
@@ -26,7 +26,8 @@ using TimeIntegrator = std::variant<PredictorCorrector, Symplectic>;
 // Throws std::invalid_argument listing the known integrators.
 TimeIntegrator make_time_integrator(const std::string& name);
 
-// Copies the state at t^n into the start-of-step arrays (x0, z0, u0, w0, rho0).
-void save_step_start(const IntegrationTerms& terms, ParticleStore& particles);
+// Copies the state at t^n into the start-of-step arrays (x0, z0, u0, w0, rho0), each thread its
+// fluid particles of split.
+void save_step_start(const IntegrationTerms& terms, const ThreadSplit& split, ParticleStore& particles);
 
 }  // namespace coflume::sph

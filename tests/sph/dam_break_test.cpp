@@ -115,6 +115,36 @@ TEST(DamBreak, OneAndTwoThreadsAreBitIdentical) {
   }
 }
 
+// Each thread owns a range of columns and their fluid particles in every pass (sph/core/thread_split.hpp);
+// the passes that the runs above leave out (Shepard filter, XSPH, the symplectic scheme, delta-SPH
+// with gradient correction, the wall pressure term) and a thread count that splits the columns
+// unevenly must give the one-thread state too.
+TEST(DamBreak, EveryPassGivesTheOneThreadStateOnThreeThreads) {
+  const auto variant = [](int threads, int which) {
+    FluidSetup s = dam_break_setup(threads, which == 0 ? "dynamic_boundary" : "repulsive_walls");
+    PhysicsConfig& p = s.physics;
+    if (which == 0) {
+      p.density.name = "shepard_filter";
+      p.density.every_n_steps = 7;
+      p.xsph.enabled = true;
+      p.time.name = "symplectic";
+    } else {
+      p.density.name = "delta_sph";
+      p.kernel.gradient_correction = true;
+      p.walls.pressure_term = true;
+    }
+    return s;
+  };
+  for (const int which : {0, 1}) {
+    Fluid a(variant(1, which)), b(variant(3, which));
+    for (int s = 0; s < kSteps; ++s) {
+      a.step(a.stable_time_step());
+      b.step(b.stable_time_step());
+    }
+    EXPECT_TRUE(same_state(a, b)) << (which == 0 ? "shepard, xsph, symplectic" : "delta-SPH, correction, wall pressure");
+  }
+}
+
 // The float pair arithmetic keeps the gather form's determinism (one lane per gatherer, pairs added
 // in a fixed order), and follows the double run: after 300 steps of the collapse (the front moving
 // at about 1 m/s) the fronts differ by under a tenth of d0 while the states differ (the float lanes ran).
