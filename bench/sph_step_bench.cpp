@@ -11,6 +11,7 @@
 //   --rounds R: R rounds of N steps, each round running every thread count in turn on its own fluid;
 //   prints the median rate per thread count and the median of the per-round speed-ups.
 
+#include "seed_tank.hpp"
 #include "sph/fluid.hpp"
 
 #include <omp.h>
@@ -31,51 +32,9 @@
 #include <vector>
 
 using namespace coflume::sph;
+using coflume::bench::seed_tank;
 
 namespace {
-
-FluidSetup seed_tank(double length_m, const PhysicsConfig& physics) {
-  const double d0 = 2.321e-3, depth = 0.325, height = 0.5;
-  FluidSetup s;
-  s.physics = physics;
-  s.d0_m = d0;
-  s.still_water_level_m = depth;
-  s.physics.eos.depth_ref_m = depth;
-  s.structure_names = {"floor", "paddle", "end_wall"};
-  const int layers = physics.walls.name == "dynamic_boundary" ? physics.walls.layers : 1;
-  s.domain = {-0.2, length_m + 0.1, -0.1, height + 0.3};
-  const double c0 = physics.eos.c0_coef * std::sqrt(physics.gravity_m_s2 * depth);
-  const double b = c0 * c0 * physics.eos.rho0_kg_m3 / physics.eos.gamma;
-  for (int i = 1; i * d0 < length_m - 0.5 * d0; ++i) {
-    for (int k = 1; k * d0 < depth - 0.4 * d0; ++k) {
-      SeedParticle p;
-      p.position = Vec2(i * d0, k * d0);
-      p.density_kg_m3 = physics.eos.rho0_kg_m3 *
-                        std::pow(1.0 + physics.eos.rho0_kg_m3 * physics.gravity_m_s2 *
-                                           (depth - k * d0) / b,
-                                 1.0 / physics.eos.gamma);
-      s.particles.push_back(p);
-    }
-  }
-  const auto wall = [&](Vec2 pos, Vec2 n, std::uint16_t st, ParticleRole role) {
-    SeedParticle p;
-    p.position = pos;
-    p.normal = n.normalized();
-    p.role = role;
-    p.structure = st;
-    s.particles.push_back(p);
-  };
-  const int n_len = static_cast<int>(std::lround(length_m / d0));
-  const int n_h = static_cast<int>(std::lround(height / d0));
-  for (int l = 0; l < layers; ++l) {
-    for (int i = 1 - l; i < n_len + l; ++i) wall(Vec2(i * d0, -l * d0), Vec2(0, 1), 0, ParticleRole::wall);
-    for (int k = -l; k <= n_h; ++k) {
-      wall(Vec2(-l * d0, k * d0), Vec2(1, 0), 1, ParticleRole::paddle);
-      wall(Vec2(length_m + l * d0, k * d0), Vec2(-1, 0), 2, ParticleRole::wall);
-    }
-  }
-  return s;
-}
 
 long long directed_pairs(const Fluid& fluid) {
   // Directed neighbour pairs (a, b), a fluid, b any particle in the sums, r < 2h, a != b.
