@@ -4,17 +4,21 @@
 // FluidState::step itself must end bit-identical, which checks that the phases are the step's.
 //
 //   sph_phase_bench [--steps N] [--threads-list 1,2] [--length-m L | --small] [--time NAME]
+//                   [--walls NAME] [--density NAME]
 //   default: 40 steps, L = 4.0 m (about 247k particles); --small: L = 0.5 m.
-//   Prints ms per step for every phase and thread count, and each phase's speed-up over the first
-//   thread count of the list.
+//   Prints ms per step for every phase and thread count, each phase's speed-up over the first
+//   thread count of the list, and whether every thread count ended in the same state.
 
 #include "seed_tank.hpp"
 #include "sph/core/fluid_state.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -132,8 +136,11 @@ int main(int argc, char** argv) {
     else if (arg == "--small") length_m = 0.5;
     else if (arg == "--threads-list") threads_list = parse_list(next());
     else if (arg == "--time") physics.time.name = next();
+    else if (arg == "--walls") physics.walls.name = next();
+    else if (arg == "--density") physics.density.name = next();
     else if (arg == "--help" || arg == "-h") {
-      std::printf("sph_phase_bench [--steps N] [--threads-list 1,2] [--length-m L | --small] [--time NAME]\n");
+      std::printf("sph_phase_bench [--steps N] [--threads-list 1,2] [--length-m L | --small] [--time NAME]\n"
+                  "  [--walls NAME] [--density NAME]\n");
       return 0;
     }
     else { std::fprintf(stderr, "unknown argument %s (--help lists them)\n", arg.c_str()); return 2; }
@@ -143,8 +150,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<std::array<double, kPhases>> per_step(threads_list.size());
-  bool replica_ok = true;
+  bool replica_ok = true, same_on_every_count = true;
   std::size_t particles = 0;
+  std::unique_ptr<FluidState> first;   // the first thread count's final state
   for (std::size_t c = 0; c < threads_list.size(); ++c) {
     physics.threads = threads_list[c];
     FluidState s(seed_tank(length_m, physics)), twin(seed_tank(length_m, physics));
@@ -164,9 +172,12 @@ int main(int argc, char** argv) {
       twin.step(dt);
     }
     replica_ok = replica_ok && same_particles(s, twin);
+    if (!first) first = std::make_unique<FluidState>(std::move(twin));
+    else same_on_every_count = same_on_every_count && same_particles(*first, s);
   }
-  std::printf("%zu particles, %d steps, physics %s; ms per step (speed-up over %d thread%s)\n", particles,
-              steps, physics.time.name.c_str(), threads_list[0], threads_list[0] == 1 ? "" : "s");
+  std::printf("%zu particles, %d steps, physics %s %s %s; ms per step (speed-up over %d thread%s)\n",
+              particles, steps, physics.time.name.c_str(), physics.walls.name.c_str(),
+              physics.density.name.c_str(), threads_list[0], threads_list[0] == 1 ? "" : "s");
   std::printf("%-20s", "phase");
   for (int t : threads_list) std::printf("  %8d thr", t);
   std::printf("\n");
@@ -187,5 +198,6 @@ int main(int argc, char** argv) {
   }
   std::printf("\nphases are FluidState::step's (a twin stepped by it ends bit-identical): %s\n",
               replica_ok ? "yes" : "NO");
-  return replica_ok ? 0 : 1;
+  std::printf("every thread count ends in the same state: %s\n", same_on_every_count ? "yes" : "NO");
+  return replica_ok && same_on_every_count ? 0 : 1;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace coflume::sph {
@@ -59,6 +60,8 @@ void apply_equation_of_state(const RateModel& model, const ThreadSplit& split, P
 
 TimeStepLimits evaluate_rates(const RateModel& model, const NeighbourLists& lists,
                               ParticleStore& ps) {
+  if (lists.fluid == nullptr || lists.boundary == nullptr || lists.split == nullptr)
+    throw std::logic_error("evaluate_rates: the neighbour lists and the thread split are not set");
   apply_equation_of_state(model, *lists.split, ps);
   // The passes with the scene's kernel, each kernel in its own unit (sph/core/rate_passes.hpp).
   return std::visit([&](const auto& kernel) { return evaluate_rates_with(model, kernel, lists, ps); },

@@ -312,28 +312,22 @@ void wall_pressure_pass(const RateModel& m, const K& kernel, const NeighbourList
   const std::uint32_t* bs = lists.boundary->start.data();
   const double support2 = kernel.support_m() * kernel.support_m(), g = m.gravity_m_s2;
   const std::size_t nf = ps.fluid_count;
-#pragma omp parallel for schedule(dynamic, 8) num_threads(m.threads)
-  for (int col = 0; col < grid.columns; ++col) {
-    for (int row = 0; row < grid.rows; ++row) {
-      const int cell = col * grid.rows + row;
-      for (std::uint32_t j = bs[cell]; j < bs[cell + 1]; ++j) {
-        const double xw = ps.x[j], zw = ps.z[j];
-        const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
-        double sum_pw = 0.0, sum_w = 0.0;
-        for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
-          for (std::uint32_t k = b; k < e; ++k) {
-            const double dx = ps.x[k] - xw, dz = ps.z[k] - zw;
-            const double r2 = dx * dx + dz * dz;
-            if (r2 >= support2 || dx * nx + dz * nz <= 0.0) continue;
-            const double wv = kernel.w(r2) * ps.mass[k] / ps.rho[k];
-            sum_pw += (ps.p[k] + ps.rho[k] * g * dz) * wv;
-            sum_w += wv;
-          }
-        });
-        ps.wall_p[j - nf] = sum_w > 0.0 ? std::max(sum_pw / sum_w, 0.0) : 0.0;
+  for_each_particle_by_cell(*lists.split, grid, bs, [&](int col, int row, std::uint32_t j) {
+    const double xw = ps.x[j], zw = ps.z[j];
+    const double nx = ps.normal_x[j - nf], nz = ps.normal_z[j - nf];
+    double sum_pw = 0.0, sum_w = 0.0;
+    for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
+      for (std::uint32_t k = b; k < e; ++k) {
+        const double dx = ps.x[k] - xw, dz = ps.z[k] - zw;
+        const double r2 = dx * dx + dz * dz;
+        if (r2 >= support2 || dx * nx + dz * nz <= 0.0) continue;
+        const double wv = kernel.w(r2) * ps.mass[k] / ps.rho[k];
+        sum_pw += (ps.p[k] + ps.rho[k] * g * dz) * wv;
+        sum_w += wv;
       }
-    }
-  }
+    });
+    ps.wall_p[j - nf] = sum_w > 0.0 ? std::max(sum_pw / sum_w, 0.0) : 0.0;
+  });
 }
 
 template <class K>
@@ -344,7 +338,7 @@ void xsph_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists,
   const std::uint32_t* fs = lists.fluid->start.data();
   const double support2 = kernel.support_m() * kernel.support_m();
   const Xsph xsph = *m.xsph;
-  for_each_fluid_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
+  for_each_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
     const Gatherer a = gatherer_of(ps, i);
     XsphSums sum;
     for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {

@@ -1,18 +1,21 @@
 #pragma once
 // How the passes of a step divide the fluid among the threads. Thread t owns a contiguous range of
 // grid columns and, since the particles are sorted by cell in column-major order, the contiguous
-// range of fluid particles in those columns. Every pass over columns (density, momentum, XSPH,
-// Shepard) and every pass over the fluid particles (equation of state, the integrators) uses the
-// same ranges, so a thread reads and writes the particles it handled in the pass before, whose cache
-// lines are in its own core's caches. Schedules that dealt the columns out in turn, or split the
-// particles by index apart from the columns, moved half of those lines between the cores at every
-// pass (docs/performance_sph.md, "One split for every pass").
+// range of fluid particles in those columns. The passes over columns (density, momentum, wall
+// pressure, XSPH, Shepard) and over the fluid particles (equation of state, the integrators) all use
+// the same ranges, so a thread reads and writes the particles it handled in the pass before, whose
+// cache lines are in its own core's caches. Schedules that dealt the columns out in turn, or split
+// the particles by index apart from the columns, moved half of those lines between the cores at
+// every pass (docs/performance_sph.md, "One split for every pass"). Not split this way: the sort by
+// cell itself (ranges of cells, sph/core/cell_sort.cpp), the monitors' sums (chunks set by the
+// particle count, so that the sums are the same on any thread count) and the integrators' few
+// boundary particles (one thread).
 //
-// The ranges are recomputed after every sort by cell (FluidState::update_neighbour_lists) so that
-// they hold about equal work: equal numbers of fluid particles, plus the boundary particles where
-// they gather sums of their own (dynamic boundaries). The results do not depend on the split: every
-// sum belongs to one gatherer and is added in the same order on any thread, and the time-step
-// limits are minima.
+// A split holds for the order of the sort it was made after: FluidState::update_neighbour_lists
+// makes it after every sort. The ranges hold about equal work: equal numbers of fluid particles,
+// plus the boundary particles where they gather sums of their own (dynamic boundaries). The results
+// do not depend on the split: every sum belongs to one gatherer and is added in the same order on
+// any thread, and the time-step limits are minima.
 
 #include "sph/core/cell_grid.hpp"
 
@@ -20,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -52,6 +56,7 @@ inline std::pair<std::size_t, std::size_t> even_share(std::size_t begin, std::si
 template <class Share>
 void for_each_share(const ThreadSplit& split, Share&& share) {
   const int shares = split.threads();
+  if (shares < 1) throw std::logic_error("for_each_share: the split was never made (split_among_threads)");
 #pragma omp parallel num_threads(shares)
   for (int t = omp_get_thread_num(); t < shares; t += omp_get_num_threads()) share(t);
 }
@@ -64,16 +69,17 @@ void for_each_fluid_particle(const ThreadSplit& split, Visit&& visit) {
   });
 }
 
-// Runs visit(column, row, i) for every fluid particle i, cell by cell (fluid: the fluid's cell starts),
-// each thread over its own columns: the loop of the per-particle passes (XSPH, Shepard).
+// Runs visit(column, row, i) for every particle i of one sorted group (starts: the group's cell
+// starts, fluid or boundary), cell by cell, each thread over its own columns: the loop of the
+// per-particle passes (XSPH, Shepard, the wall pressures).
 template <class Visit>
-void for_each_fluid_particle_by_cell(const ThreadSplit& split, const CellGrid& grid,
-                                     const std::uint32_t* fluid, Visit&& visit) {
+void for_each_particle_by_cell(const ThreadSplit& split, const CellGrid& grid,
+                               const std::uint32_t* starts, Visit&& visit) {
   for_each_share(split, [&](int t) {
     for (int col = split.column_start[t]; col < split.column_start[t + 1]; ++col) {
       for (int row = 0; row < grid.rows; ++row) {
         const int cell = col * grid.rows + row;
-        for (std::uint32_t i = fluid[cell]; i < fluid[cell + 1]; ++i) visit(col, row, i);
+        for (std::uint32_t i = starts[cell]; i < starts[cell + 1]; ++i) visit(col, row, i);
       }
     }
   });

@@ -42,6 +42,8 @@ bool ShepardFilter::selected(const RateModel& model, const NeighbourLists& lists
 
 void ShepardFilter::apply(const RateModel& model, const NeighbourLists& lists,
                           ParticleStore& ps) const {
+  if (lists.fluid == nullptr || lists.boundary == nullptr || lists.split == nullptr)
+    throw std::logic_error("ShepardFilter::apply: the neighbour lists and the thread split are not set");
   const PairFields f = pair_fields(ps);
   const CellGrid& grid = model.grid;
   const std::uint32_t* fs = lists.fluid->start.data();
@@ -52,7 +54,7 @@ void ShepardFilter::apply(const RateModel& model, const NeighbourLists& lists,
         using K = std::decay_t<decltype(kernel)>;
         const PairFields& fields = f;  // named here: clang 14 cannot capture f in the lambda below
         const double support2 = kernel.support_m() * kernel.support_m();
-        for_each_fluid_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
+        for_each_particle_by_cell(*lists.split, grid, fs, [&](int col, int row, std::uint32_t i) {
           if (!selected(model, lists, ps, i)) {
             ps.rho0[i] = ps.rho[i];
             return;

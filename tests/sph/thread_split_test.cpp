@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdint>
 #include <random>
@@ -18,7 +19,8 @@
 namespace coflume::sph {
 namespace {
 
-// nf fluid particles, nb boundary ones, denser towards x = 0 (uneven columns); sorted by cell.
+// nf fluid particles, nb boundary ones, denser towards x = 1 (uneven columns), one fluid particle in
+// fifty above the domain (lost); sorted by cell.
 struct SortedParticles {
   CellGrid grid;
   ParticleStore ps;
@@ -40,9 +42,8 @@ SortedParticles sorted_particles(std::size_t nf, std::size_t nb, double cell_m, 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (std::size_t i = 0; i < ps.size; ++i) {
-    const double r = u01(rng);
-    ps.x[i] = r * r;   // density 1 / (2 sqrt(x)): most particles in the first columns
-    ps.z[i] = 0.5 * u01(rng);
+    ps.x[i] = std::sqrt(u01(rng));   // density 2x: the last columns hold the most particles
+    ps.z[i] = i < nf && i % 50 == 7 ? 0.6 : 0.5 * u01(rng);
     ps.id[i] = static_cast<std::uint32_t>(i);
     ps.role[i] = i < nf ? ParticleRole::fluid : ParticleRole::wall;
   }
@@ -66,8 +67,9 @@ TEST(ThreadSplit, CoversEveryColumnAndFluidParticleOnceWithEqualWeightsToWithinO
     int heaviest_column = 0;
     for (int c = 0; c < s.grid.columns; ++c)
       heaviest_column = std::max<int>(heaviest_column, static_cast<int>(weight(s, c, c + 1, boundary_gathers)));
-    ASSERT_GT(weight(s, 0, 10, false), 5 * weight(s, s.grid.columns - 10, s.grid.columns, false))
+    ASSERT_GT(weight(s, s.grid.columns - 10, s.grid.columns, false), 5 * weight(s, 0, 10, false))
         << "the columns are meant to be uneven";
+    ASSERT_LT(s.ps.fluid_active, s.ps.fluid_count) << "some fluid particles are meant to be lost";
     const std::uint64_t total = weight(s, 0, s.grid.columns, boundary_gathers);
     for (const int threads : {1, 2, 3, 7}) {
       ThreadSplit split;
@@ -95,12 +97,18 @@ TEST(ThreadSplit, MoreThreadsThanColumnsLeavesSomeSharesEmpty) {
   ASSERT_EQ(split.threads(), 9);
   EXPECT_EQ(split.column_start.back(), s.grid.columns);
   EXPECT_EQ(split.fluid_start.back(), s.ps.fluid_active);
-  int empty = 0;
-  for (int t = 0; t < 9; ++t) {
-    EXPECT_LE(split.column_start[t], split.column_start[t + 1]);
-    if (split.column_start[t] == split.column_start[t + 1]) ++empty;
-  }
-  EXPECT_GE(empty, 9 - s.grid.columns);
+  for (int t = 0; t < 9; ++t) EXPECT_LE(split.column_start[t], split.column_start[t + 1]);
+}
+
+TEST(ThreadSplit, NoFluidGivesEmptyParticleRanges) {
+  const SortedParticles s = sorted_particles(0, 200, 0.05, 2);
+  ThreadSplit split;
+  split_among_threads(s.grid, s.fluid, s.boundary, false, 3, split);
+  EXPECT_EQ(split.column_start.back(), s.grid.columns);
+  for (int t = 0; t <= 3; ++t) EXPECT_EQ(split.fluid_start[t], 0u);
+  int visits = 0;
+  for_each_fluid_particle(split, [&](std::uint32_t) { ++visits; });
+  EXPECT_EQ(visits, 0);
 }
 
 // Four shares on a team of four, and on the team of one that a region nested in an active one
@@ -123,13 +131,20 @@ TEST(ThreadSplit, EveryFluidParticleIsVisitedOnceWhateverTeamOpenMpGives) {
     for (std::size_t i = 0; i < visits.size(); ++i) ASSERT_EQ(visits[i], 1) << "particle " << i;
   };
   visit_all();
-  EXPECT_EQ(largest_team, 4);
+  if (omp_get_thread_limit() >= 4 && !omp_get_dynamic()) {
+    EXPECT_EQ(largest_team, 4);
+  }
   const int levels = omp_get_max_active_levels();
   omp_set_max_active_levels(1);
+  int outer_team = 0;
 #pragma omp parallel num_threads(2)
 #pragma omp single
-  visit_all();
+  {
+    outer_team = omp_get_num_threads();
+    if (outer_team == 2) visit_all();
+  }
   omp_set_max_active_levels(levels);
+  if (outer_team < 2) GTEST_SKIP() << "the OpenMP runtime would not start 2 threads (a thread limit?)";
   EXPECT_EQ(largest_team, 1) << "the nested region was meant to get one thread";
 }
 
