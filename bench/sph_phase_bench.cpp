@@ -9,7 +9,7 @@
 //   Prints ms per step for every phase and thread count, each phase's speed-up over the first
 //   thread count of the list, and whether every thread count ended in the same state.
 
-#include "seed_tank.hpp"
+#include "sph_bench_common.hpp"
 #include "sph/core/fluid_state.hpp"
 
 #include <algorithm>
@@ -19,12 +19,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace coflume::sph;
+using coflume::bench::parse_thread_list;
+using coflume::bench::seed_paddle_motion;
 using coflume::bench::seed_tank;
 
 namespace {
@@ -36,12 +36,6 @@ constexpr std::array<const char*, kPhases> kPhaseNames{
 
 using Clock = std::chrono::steady_clock;
 
-// Paddle: X(t) = A sin(2 pi t / T), A = 0.02 m, T = 1.3 s (the seed's wave period; as sph_step_bench).
-PaddleMotion paddle_at(double t_s) {
-  const double amplitude = 0.02, omega = 2.0 * std::numbers::pi / 1.3;
-  return {amplitude * std::sin(omega * t_s), amplitude * omega * std::cos(omega * t_s)};
-}
-
 double next_dt(const FluidState& s) {
   return std::min(s.time_step.dt_s(s.limits), s.setup.physics.time.dt_max_s);
 }
@@ -50,7 +44,7 @@ double next_dt(const FluidState& s) {
 // the first step the paddle's start state is the end state of the step before (the motion is
 // continuous), so the re-evaluation of step() for a new start state runs only in the warm-up step.
 void timed_step(FluidState& s, double dt_s, std::array<double, kPhases>& seconds) {
-  const PaddleTrajectory paddle{s.time_s, dt_s, paddle_at(s.time_s), paddle_at(s.time_s + dt_s)};
+  const PaddleTrajectory paddle{s.time_s, dt_s, seed_paddle_motion(s.time_s), seed_paddle_motion(s.time_s + dt_s)};
   s.motion_set = false;
   Clock::time_point t0 = Clock::now();
   const auto lap = [&](Phase phase) {
@@ -107,14 +101,6 @@ bool same_particles(const FluidState& a, const FluidState& b) {
   return a.time_s == b.time_s;
 }
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stoi(item));
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -134,7 +120,7 @@ int main(int argc, char** argv) {
     if (arg == "--steps") steps = std::stoi(next());
     else if (arg == "--length-m") length_m = std::stod(next());
     else if (arg == "--small") length_m = 0.5;
-    else if (arg == "--threads-list") threads_list = parse_list(next());
+    else if (arg == "--threads-list") threads_list = parse_thread_list(next());
     else if (arg == "--time") physics.time.name = next();
     else if (arg == "--walls") physics.walls.name = next();
     else if (arg == "--density") physics.density.name = next();
@@ -166,8 +152,8 @@ int main(int argc, char** argv) {
     // The twin through FluidState::step with the same motion and time steps.
     for (int k = 0; k <= steps; ++k) {
       const double dt = next_dt(twin);
-      twin.next_start = paddle_at(twin.time_s);
-      twin.next_end = paddle_at(twin.time_s + dt);
+      twin.next_start = seed_paddle_motion(twin.time_s);
+      twin.next_end = seed_paddle_motion(twin.time_s + dt);
       twin.motion_set = true;
       twin.step(dt);
     }

@@ -11,7 +11,7 @@
 //   --rounds R: R rounds of N steps, each round running every thread count in turn on its own fluid;
 //   prints the median rate per thread count and the median of the per-round speed-ups.
 
-#include "seed_tank.hpp"
+#include "sph_bench_common.hpp"
 #include "sph/fluid.hpp"
 
 #include <omp.h>
@@ -26,12 +26,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace coflume::sph;
+using coflume::bench::parse_thread_list;
+using coflume::bench::seed_paddle_motion;
 using coflume::bench::seed_tank;
 
 namespace {
@@ -68,14 +68,6 @@ std::array<double, 3> spread(std::vector<double> v) {
   return {v.front(), median, v.back()};
 }
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stoi(item));
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,7 +86,7 @@ int main(int argc, char** argv) {
     else if (arg == "--length-m") length_m = std::stod(next());
     else if (arg == "--small") length_m = 0.5;
     else if (arg == "--rounds") rounds = std::stoi(next());
-    else if (arg == "--threads-list") threads_list = parse_list(next());
+    else if (arg == "--threads-list") threads_list = parse_thread_list(next());
     else if (arg == "--walls") physics.walls.name = next();
     else if (arg == "--time") physics.time.name = next();
     else if (arg == "--viscosity") physics.viscosity.name = next();
@@ -130,11 +122,6 @@ int main(int argc, char** argv) {
     pairs.push_back(directed_pairs(*fluids.back()));
     fluids.back()->step(fluids.back()->stable_time_step());   // warm-up (first touch of the arrays)
   }
-  // Paddle: X(t) = A sin(2 pi t / T), A = 0.02 m, T = 1.3 s (the seed's wave period).
-  const double amplitude = 0.02, period = 1.3, omega = 2.0 * std::numbers::pi / period;
-  const auto motion = [&](double t) {
-    return PaddleMotion{amplitude * std::sin(omega * t), amplitude * omega * std::cos(omega * t)};
-  };
   std::vector<std::vector<double>> rates(threads_list.size()), speedups(threads_list.size());
   for (int round = 0; round < rounds; ++round) {
     double single_rate = 0.0;
@@ -146,7 +133,7 @@ int main(int argc, char** argv) {
       const double cpu0 = process_cpu_s();
       for (int s = 0; s < steps; ++s) {
         const double dt = fluid.stable_time_step();
-        fluid.set_paddle_motion(motion(fluid.time_s()), motion(fluid.time_s() + dt));
+        fluid.set_paddle_motion(seed_paddle_motion(fluid.time_s()), seed_paddle_motion(fluid.time_s() + dt));
         fluid.step(dt);
       }
       const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,11 +1,17 @@
 #pragma once
-// The benchmarks' tank at the seed resolution: d0 = 2.321 mm, still water of depth 0.325 m in a tank
-// of length L (the seed flume cut after the structure; L = 4 m: about 247k particles), a paddle at
-// x = 0 (sph_step_bench.cpp, sph_phase_bench.cpp).
+// What the SPH benchmarks share (sph_step_bench.cpp, sph_phase_bench.cpp): the tank at the seed
+// resolution, d0 = 2.321 mm, still water of depth 0.325 m in a tank of length L (the seed flume cut
+// after the structure; L = 4 m: about 247k particles), a paddle at x = 0; the paddle's motion; the
+// parser of --threads-list.
 
+#include "sph/fluid.hpp"
 #include "sph/fluid_setup.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace coflume::bench {
 
@@ -52,4 +58,20 @@ inline sph::FluidSetup seed_tank(double length_m, const sph::PhysicsConfig& phys
   }
   return s;
 }
+
+// The paddle: X(t) = A sin(2 pi t / T), A = 0.02 m, T = 1.3 s (the seed's wave period).
+inline sph::PaddleMotion seed_paddle_motion(double t_s) {
+  const double amplitude = 0.02, omega = 2.0 * std::numbers::pi / 1.3;
+  return {amplitude * std::sin(omega * t_s), amplitude * omega * std::cos(omega * t_s)};
+}
+
+// "1,2,4" -> {1, 2, 4}.
+inline std::vector<int> parse_thread_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(std::stoi(item));
+  return out;
+}
+
 }  // namespace coflume::bench
