@@ -20,7 +20,7 @@ labelled so), and at `--options-h` the options: opt_shepard_all, opt_shepard_nea
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_hardened_walls,
 opt_wendland_h16, opt_quadratic_h13, opt_wendland_h16_hardened, opt_kgc_hardened,
 opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the baseline is res_H<options-h>).
-With `--base repulsive_corrected` (or repulsive_corrected_cubic, dynamic_corrected) the resolution points run that physics instead
+With `--base repulsive_corrected` (or repulsive_corrected_cubic, dynamic_corrected, adami_corrected) the resolution points run that physics instead
 of the seed's, and the options are the sweep opt_continuity, opt_shepard_all, opt_shepard_near,
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_float_pairs (the pair
 arithmetic in float), each one section changed from the base; use one study folder per base.
@@ -129,7 +129,10 @@ def merge_physics(base, option):
 BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED,
          # The cubic spline in place of the seed's quadratic kernel, i.e. opt_cubic on the
          # repulsive_corrected base: the best option at H/d0 = 10 (session 7).
-         "repulsive_corrected_cubic": merge_physics(REPULSIVE_CORRECTED, SWEEP_OPTIONS["opt_cubic"])}
+         "repulsive_corrected_cubic": merge_physics(REPULSIVE_CORRECTED, SWEEP_OPTIONS["opt_cubic"]),
+         # The wall boundary of Adami et al. (2012, free slip) in place of the repulsive walls, with
+         # the same kernel, corrections and monitors (the wall-boundary issue's LNEC acceptance).
+         "adami_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "adami_walls"}}}
 
 
 def options_for(base_name):

@@ -39,6 +39,9 @@ struct SimulationClock {
 using TimePoint = SimulationClock::time_point;
 
 inline constexpr double seconds_per_tick = 1e-9;
+// The longest simulated time a scene may ask for: well inside the tick range, so that every sum of a
+// run's steps stays representable (scene keys end_time_s and the communication steps are bounded by it).
+inline constexpr double max_scene_time_s = 1e9;
 inline constexpr std::int64_t ticks_per_second = 1'000'000'000;
 
 inline constexpr double to_seconds(Duration d) {

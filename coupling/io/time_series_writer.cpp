@@ -1,5 +1,7 @@
 #include "coupling/io/time_series_writer.hpp"
 
+#include "coupling/io/signal_name.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -16,15 +18,8 @@ namespace coflume::io {
 void validate_signals(std::span<const SignalSpec> signals) {
   std::unordered_set<std::string> names;
   for (const auto& s : signals) {
-    const bool bad = s.name.empty() || std::any_of(s.name.begin(), s.name.end(), [](unsigned char c) {
-                       return c <= ' ' || c == ',' || c == '"' || c == '/' || c == 0x7f;
-                     });
-    if (bad) {
-      throw std::invalid_argument(fmt::format(
-          "time series signal name '{}' must be non-empty and free of whitespace, control characters, "
-          "',', '\"' and '/'",
-          s.name));
-    }
+    if (!is_signal_name(s.name))
+      throw std::invalid_argument(fmt::format("time series signal name '{}' must be {}", s.name, signal_name_rule));
     if (s.name == "t_s") {
       throw std::invalid_argument("time series signal name 't_s' is reserved for the time column");
     }

@@ -1,6 +1,7 @@
 #include "coupling/run/checkpoint.hpp"
 
 #include "coupling/cosim/state_bytes.hpp"
+#include "coupling/run/manifest.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -58,7 +59,7 @@ std::string crc32_hex(std::string_view text) {
 }
 
 void write_checkpoint(const fs::path& run_dir, const Checkpoint& checkpoint) {
-  const std::string meta = checkpoint.meta.dump();
+  const std::string meta = json_text(checkpoint.meta);
   std::vector<std::uint8_t> bytes(kMagic, kMagic + sizeof kMagic);
   bytes.reserve(64 + meta.size() + checkpoint.master_state.size());
   cosim::put_bytes<std::uint64_t>(bytes, meta.size());

@@ -11,7 +11,11 @@
 namespace coflume::run {
 
 void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest) {
-  write_file_atomically(dir / "manifest.json", manifest.dump(2) + "\n");
+  write_file_atomically(dir / "manifest.json", json_text(manifest, 2) + "\n");
+}
+
+std::string json_text(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json machine_description() {

@@ -1,10 +1,12 @@
 #pragma once
 // The output folder of a run: it must be empty (or absent) unless the user says --overwrite, and it
 // must be writable; both are checked before anything is computed, so a refused run writes nothing.
+// A run that fails while it starts (before its first step) leaves the folder as it found it.
 
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace coflume::run {
 
@@ -16,8 +18,31 @@ class OutputFolderError : public std::runtime_error {
 // Checks without creating anything (for `flume check` and the start of `flume run`).
 void check_output_folder(const std::filesystem::path& dir, bool overwrite);
 
-// Creates the folder (and parents) after check_output_folder passed; with `overwrite` removes what
-// an earlier run left there.
-void prepare_output_folder(const std::filesystem::path& dir, bool overwrite);
+// The output folder opened for a new run, after check_output_folder passed: created (with its
+// parents) when absent; with `overwrite`, what an earlier run left there is moved aside into
+// DIR/.coflume_replaced until commit() deletes it. Destroyed without commit() (the run failed to
+// start), it takes back everything it did: a folder it created is removed, one that existed gets its
+// earlier entries back and loses every new one.
+class OutputFolder {
+ public:
+  OutputFolder(const std::filesystem::path& dir, bool overwrite);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  const std::filesystem::path& path() const { return dir_; }
+  // The run has started: the earlier run's entries are deleted, and a later failure keeps the folder.
+  void commit();
+
+  static constexpr const char* replaced_name = ".coflume_replaced";
+
+ private:
+  void roll_back() noexcept;
+
+  std::filesystem::path dir_;
+  std::filesystem::path created_;  // the topmost folder this object created, empty when none
+  bool moved_aside_ = false;
+  bool committed_ = false;
+};
 
 }  // namespace coflume::run

@@ -6,6 +6,7 @@
 #include "coupling/fmu/fmu_component.hpp"
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/atomic_file.hpp"
+#include "coupling/run/manifest.hpp"
 #include "coupling/run/output_folder.hpp"
 #include "coupling/run/recorders.hpp"
 #include "coupling/scene/scene.hpp"
@@ -139,7 +140,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   master.connect("controller.paddle_x_m", "recorded_fluid.paddle_x_m");
   master.connect("controller.paddle_u_m_s", "recorded_fluid.paddle_u_m_s");
 
-  prepare_output_folder(options.out_dir, options.overwrite);
+  OutputFolder folder(options.out_dir, options.overwrite);
   json summary{{"coflume_version", std::string(version())},
                {"status", "running"},
                {"source_run", fs::absolute(options.run_dir).string()},
@@ -152,7 +153,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
                {"note", "open loop: the controller answers the recorded gauge signal, not the waves it would make "
                         "itself"}};
   const fs::path summary_file = options.out_dir / "replay.json";
-  write_file_atomically(summary_file, summary.dump(2) + "\n");
+  write_file_atomically(summary_file, json_text(summary, 2) + "\n");
   ReplayResult result;
   try {
     fs::copy_file(scene_path, options.out_dir / "controller_scene.yaml");
@@ -160,6 +161,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
     CountingWriter* exchange = writer.get();
     master.add_recorder(std::move(writer));
     master.initialise();
+    folder.commit();  // started: from here a failure is recorded in replay.json, not undone
     master.run();
     master.terminate();
     exchange->flush();
@@ -182,7 +184,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   } catch (const std::exception& e) {
     summary["status"] = "failed";
     summary["error"] = e.what();
-    write_file_atomically(summary_file, summary.dump(2) + "\n");
+    write_file_atomically(summary_file, json_text(summary, 2) + "\n");
     throw;
   }
   summary["status"] = "completed";
@@ -192,7 +194,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   summary["paddle_x_max_abs_difference_m"] = result.paddle_x_max_abs_difference_m;
   summary["paddle_u_max_abs_difference_m_s"] = result.paddle_u_max_abs_difference_m_s;
   summary["identical_to_record"] = result.identical;
-  write_file_atomically(summary_file, summary.dump(2) + "\n");
+  write_file_atomically(summary_file, json_text(summary, 2) + "\n");
   return result;
 }
 

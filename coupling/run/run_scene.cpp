@@ -3,6 +3,8 @@
 #include "coupling/cosim/controller_component.hpp"
 #include "coupling/cosim/master.hpp"
 #include "coupling/fmu/fmu_component.hpp"
+#include "coupling/io/time_series_writer.hpp"
+#include "coupling/run/atomic_file.hpp"
 #include "coupling/run/checkpoint.hpp"
 #include "coupling/run/fluid_side.hpp"
 #include "coupling/run/manifest.hpp"
@@ -22,6 +24,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 
 namespace coflume::run {
 
@@ -266,9 +269,12 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
   // 1. prepare: everything that can refuse the input, before anything is written.
   check_output_folder(options.out_dir, options.overwrite);
   std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads);
+  (void)master_options(scene);  // the run's clock can hold its times
+  io::validate_signals(fluid->probe_signals());
+  io::validate_signals(fluid->diagnostic_signals());
 
-  // 2. open the output folder.
-  prepare_output_folder(options.out_dir, options.overwrite);
+  // 2. open the output folder; until the run has started, a failure leaves it as it was.
+  OutputFolder folder(options.out_dir, options.overwrite);
   fs::copy_file(scene.source_file, options.out_dir / "scene.yaml");
   json manifest{{"coflume_version", std::string(version())},
                 {"scene", {{"name", scene.name}, {"source_file", scene.source_file},
@@ -281,6 +287,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
 
   // 3. couple, 4. advance, 5. close.
   CoupledRun run(scene, options, std::move(fluid), std::move(manifest), nullptr);
+  folder.commit();
   return run.advance();
 }
 
@@ -325,8 +332,16 @@ RunResult resume_run(const RunOptions& options) {
              {"machine", machine_description()}};
   if (!monitors.empty()) entry["monitors"] = monitors;
   manifest["resumed"].push_back(entry);
-  CoupledRun run(scene, options, std::move(fluid), std::move(manifest), &checkpoint);
-  return run.advance();
+  // A resume that fails to start leaves the manifest as it found it (the checkpoint is untouched).
+  const std::string manifest_before = read_text(dir / "manifest.json");
+  std::optional<CoupledRun> run;
+  try {
+    run.emplace(scene, options, std::move(fluid), std::move(manifest), &checkpoint);
+  } catch (...) {
+    write_file_atomically(dir / "manifest.json", manifest_before);
+    throw;
+  }
+  return run->advance();
 }
 
 }  // namespace coflume::run

@@ -3,6 +3,9 @@
 // choices (Didier et al., seed paper, "SPH numerical model").
 #include "coupling/scene/scene_schema.hpp"
 
+#include "coupling/cosim/time.hpp"
+#include "coupling/io/signal_name.hpp"
+
 #include "sph/physics/registry.hpp"
 #include "wavemaker/registry.hpp"
 
@@ -14,6 +17,9 @@
 namespace coflume::scene {
 
 namespace {
+
+// A step of the run's clock: at least one tick (1 ns), at most the longest run (coupling/cosim/time.hpp).
+const Bounds kClockStep = Bounds::closed(cosim::seconds_per_tick, cosim::max_scene_time_s);
 
 std::vector<std::string> to_strings(std::span<const std::string_view> names) {
   return {names.begin(), names.end()};
@@ -140,7 +146,7 @@ Section<sph::PhysicsConfig> physics_section() {
                     seed_choice(sph::known_time_integrators()), "predictor_corrector: Monaghan 1989 (seed); symplectic")
           .real("cfl", &sph::TimeIntegration::cfl, "", 0.2, Bounds::open_closed(0.0, 1.0),
                 "CFL factor of the variable time step")
-          .real("dt_min_s", &sph::TimeIntegration::dt_min_s, "s", 1.0e-8, Bounds::positive(),
+          .real("dt_min_s", &sph::TimeIntegration::dt_min_s, "s", 1.0e-8, kClockStep,
                 "a step below this stops the run (collapse)")
           .real("dt_max_s", &sph::TimeIntegration::dt_max_s, "s", 1.0e-3, Bounds::positive(),
                 "upper bound of the time step")
@@ -384,7 +390,7 @@ Section<CouplingRequest> coupling_section() {
   return Section<CouplingRequest>("coupling", "How the master couples fluid and controller (docs/coupling.md).")
       .selector("communication_step", &CouplingRequest::communication_step, {"fluid_step", "fixed"},
                 "fluid_step", "fluid_step: one exchange per fluid step; fixed: every step_s")
-      .real("step_s", &CouplingRequest::step_s, "s", std::nullopt, Bounds::positive(),
+      .real("step_s", &CouplingRequest::step_s, "s", std::nullopt, kClockStep,
             "fixed communication step (keep below T/80, THEORY.md section 2)", {"fixed"})
       .text("algorithm", &CouplingRequest::algorithm, "gauss_seidel",
             "gauss_seidel (controller first, then fluid) or jacobi")
@@ -413,7 +419,7 @@ Section<LinearFlumeRequest> linear_flume_section() {
       .integer("mode_count", &LinearFlumeRequest::mode_count, std::nullopt, Bounds::closed(1, 1e6),
                "number of modes; kappa_max = mode_count pi / length_m: about 25/depth resolves the "
                "far field, about 80/depth the near field at the paddle")
-      .real("max_step_s", &LinearFlumeRequest::max_step_s, "s", 0.01, Bounds::positive(),
+      .real("max_step_s", &LinearFlumeRequest::max_step_s, "s", 0.01, kClockStep,
             "communication step when coupling.communication_step is fluid_step (keep below T/80)")
       .flag("paddle_gauge_moves", &LinearFlumeRequest::paddle_gauge_moves, true,
             "the absorption gauge rides with the paddle (else fixed at its rest position)");
@@ -439,6 +445,14 @@ bool inside(const sph::Domain& d, const sph::Vec2& p) {
   return p.x() >= d.x_min_m && p.x() <= d.x_max_m && p.y() >= d.z_min_m && p.y() <= d.z_max_m;
 }
 
+// A probe's name heads its columns in probes.csv and names its HDF5 datasets.
+void check_probe_name(const ProbeRequest& p, const YAML::Node& node, const std::string& path,
+                      const LoadContext& ctx) {
+  if (!io::is_signal_name(p.name))
+    ctx.fail(node["name"], path + ".name",
+             fmt::format("expected a probe name that can head a column: {}; got '{}'", io::signal_name_rule, p.name));
+}
+
 // Cross-section checks that need the whole scene: everything inside the domain, names resolve.
 // The linear flume has no geometry: only elevation probes along [0, length].
 void check_linear_scene(const SceneInput& s, const YAML::Node& root, const LoadContext& ctx) {
@@ -448,6 +462,7 @@ void check_linear_scene(const SceneInput& s, const YAML::Node& root, const LoadC
     const ProbeRequest& p = s.probes[i];
     const YAML::Node node = root["probes"][i];
     const std::string path = fmt::format("probes[{}]", i);
+    check_probe_name(p, node, path, ctx);
     if (!probe_names.insert(p.name).second)
       ctx.fail(node["name"], path + ".name", "expected a unique probe name; '" + p.name + "' is used twice");
     if (p.kind == "paddle_surface_elevation" && &p != gauge)
@@ -515,6 +530,7 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
     const ProbeRequest& p = s.probes[i];
     const YAML::Node node = root["probes"][i];
     const std::string path = fmt::format("probes[{}]", i);
+    check_probe_name(p, node, path, ctx);
     if (!probe_names.insert(p.name).second)
       ctx.fail(node["name"], path + ".name", "expected a unique probe name; '" + p.name +
                                                  "' is used twice");
@@ -536,8 +552,8 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
 Section<SceneInput> make_scene_schema() {
   return Section<SceneInput>("scene", "The top level of a scene file.")
       .text("name", &SceneInput::name, std::nullopt, "name of the case")
-      .text("description", &SceneInput::description, "", "what the scene shows")
-      .real("end_time_s", &SceneInput::end_time_s, "s", std::nullopt, Bounds::positive(),
+      .prose("description", &SceneInput::description, "", "what the scene shows")
+      .real("end_time_s", &SceneInput::end_time_s, "s", std::nullopt, Bounds::open_closed(0.0, cosim::max_scene_time_s),
             "simulated time")
       .selector("fluid", &SceneInput::fluid, {"sph", "linear"}, "sph",
                 "the fluid component: sph (the SPH solver) or linear (the modal linear flume "

@@ -78,9 +78,63 @@ int read_integer(const YAML::Node& n, const LoadContext& ctx, const std::string&
   return static_cast<int>(v);
 }
 
-std::string read_text(const YAML::Node& n, const LoadContext& ctx, const std::string& path) {
-  if (!n.IsScalar()) ctx.fail(n, path, fmt::format("expected a name, got {}", kind_of(n)));
+std::size_t utf8_error_at(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned char c = byte(i);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    // Lead byte: the sequence length and the smallest code point it may encode (no overlong forms).
+    std::size_t n = 0;
+    char32_t cp = 0, min = 0;
+    if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F, min = 0x80;
+    else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F, min = 0x800;
+    else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07, min = 0x10000;
+    else return i;
+    if (i + n > s.size()) return i;
+    for (std::size_t k = 1; k < n; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (byte(i + k) & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+namespace {
+// Why a scene text cannot be used (empty: it can): it must be UTF-8 (it reaches the manifest's JSON
+// and the HDF5 attributes) and free of control characters (a NUL would cut it where C strings take
+// it: file paths, HDF5 names); prose may break lines.
+std::string text_problem(std::string_view s, bool prose) {
+  if (const std::size_t at = utf8_error_at(s); at != std::string_view::npos)
+    return fmt::format("expected UTF-8 text; byte {} (0x{:02x}) starts no valid UTF-8 character", at,
+                       static_cast<unsigned char>(s[at]));
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c < 0x20 || c == 0x7f) && !(prose && (c == '\n' || c == '\t' || c == '\r')))
+      return fmt::format("expected text without control characters; byte {} is 0x{:02x}{}", i, c,
+                         prose ? "" : " (names are one line)");
+  }
+  return {};
+}
+
+std::string read_scalar_text(const YAML::Node& n, const LoadContext& ctx, const std::string& path, bool prose) {
+  if (!n.IsScalar()) ctx.fail(n, path, fmt::format("expected {}, got {}", prose ? "text" : "a name", kind_of(n)));
+  if (const std::string why = text_problem(n.Scalar(), prose); !why.empty()) ctx.fail(n, path, why);
   return n.Scalar();
+}
+}  // namespace
+
+std::string read_text(const YAML::Node& n, const LoadContext& ctx, const std::string& path) {
+  return read_scalar_text(n, ctx, path, false);
+}
+
+std::string read_prose(const YAML::Node& n, const LoadContext& ctx, const std::string& path) {
+  return read_scalar_text(n, ctx, path, true);
 }
 
 bool read_flag(const YAML::Node& n, const LoadContext& ctx, const std::string& path) {

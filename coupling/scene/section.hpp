@@ -19,6 +19,7 @@
 #include <optional>
 #include <type_traits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace coflume::scene {
@@ -57,7 +58,13 @@ double read_real(const YAML::Node& n, const LoadContext& ctx, const std::string&
                  const std::string& unit, const Bounds& bounds);
 int read_integer(const YAML::Node& n, const LoadContext& ctx, const std::string& path,
                  const Bounds& bounds);
+// A name or option (one line) and prose (a description: line breaks and tabs allowed). Both must be
+// valid UTF-8 without other control characters.
 std::string read_text(const YAML::Node& n, const LoadContext& ctx, const std::string& path);
+std::string read_prose(const YAML::Node& n, const LoadContext& ctx, const std::string& path);
+// The offset of the first byte of s that starts no valid UTF-8 character (RFC 3629: no overlong
+// forms, no surrogates, at most U+10FFFF), std::string_view::npos when s is valid.
+std::size_t utf8_error_at(std::string_view s);
 bool read_flag(const YAML::Node& n, const LoadContext& ctx, const std::string& path);
 Vec2 read_point(const YAML::Node& n, const LoadContext& ctx, const std::string& path,
                 const std::string& unit);
@@ -147,6 +154,16 @@ class Section {
           t.*field = read_text(n, ctx, path);
         },
         def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{});
+    return *this;
+  }
+
+  // Free text (a description): line breaks allowed.
+  Section& prose(std::string key, std::string T::*field, std::string def, std::string description) {
+    add({key, "text", "", def.empty() ? "\"\"" : def, "", "", description}, {},
+        [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
+          t.*field = read_prose(n, ctx, path);
+        },
+        [=](T& t) { t.*field = def; });
     return *this;
   }
 

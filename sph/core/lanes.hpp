@@ -23,7 +23,9 @@
 namespace coflume::sph {
 
 using Lanes = double __attribute__((vector_size(32)));
-using LaneMask = std::int64_t __attribute__((vector_size(32)));
+// A mask is the type a comparison of two lane vectors has: g++ makes it a vector of long, clang of
+// long long; naming it by decltype keeps the any_lane and select overloads exact for both.
+using LaneMask = decltype(Lanes{} < Lanes{});
 constexpr std::uint32_t kLanes = 4;
 
 inline Lanes lanes_load(const double* p) {
@@ -41,7 +43,7 @@ inline Lanes splat(double v) { return Lanes{v, v, v, v}; }
 
 using Floats4 = float __attribute__((vector_size(16)));
 using Floats8 = float __attribute__((vector_size(32)));
-using FloatMask8 = std::int32_t __attribute__((vector_size(32)));
+using FloatMask8 = decltype(Floats8{} < Floats8{});
 
 // Eight floats (one AVX2 register) for the pair arithmetic in single precision
 // (physics.pair_arithmetic: float). A class, not a bare vector type, so that its operators take the
@@ -175,7 +177,7 @@ inline bool any_lane(FloatMask8 c) {
 // (sph/core/rate_evaluation.cpp picks at run time). These helpers need only AVX; inlined into a
 // function built for AVX-512 they become single 512-bit instructions.
 using Lanes8 = double __attribute__((vector_size(64)));
-using LaneMask8 = std::int64_t __attribute__((vector_size(64)));
+using LaneMask8 = decltype(Lanes8{} < Lanes8{});
 // Element by element: inlined into a function built for AVX-512, g++ turns it into one vsqrtpd zmm
 // (a builtin would need the AVX-512 target here, and then would not inline into the templates).
 inline Lanes8 sqrt_of(Lanes8 v) {

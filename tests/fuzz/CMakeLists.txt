@@ -24,12 +24,14 @@ foreach(lib coflume_sph coflume_wavemaker)
 endforeach()
 
 find_package(tinyxml2 REQUIRED)
-file(GLOB COFLUME_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/coupling/scene/*.cpp)
-add_library(coflume_fuzz_parsers STATIC ${COFLUME_SCENE_SOURCES}
-  ${PROJECT_SOURCE_DIR}/coupling/fmu/model_description.cpp ${PROJECT_SOURCE_DIR}/coupling/cosim/component.cpp)
+pkg_check_modules(FUZZ_LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# The scene loader checks a controller_fmu by loading it (coupling/fmu: unpack, describe, dlopen).
+file(GLOB COFLUME_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/coupling/scene/*.cpp
+  ${PROJECT_SOURCE_DIR}/coupling/fmu/*.cpp)
+add_library(coflume_fuzz_parsers STATIC ${COFLUME_SCENE_SOURCES} ${PROJECT_SOURCE_DIR}/coupling/cosim/component.cpp)
 target_include_directories(coflume_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coflume_fuzz_parsers PUBLIC coflume_sph coflume_wavemaker yaml-cpp fmt::fmt
-  tinyxml2::tinyxml2)
+  tinyxml2::tinyxml2 PkgConfig::FUZZ_LIBZIP ${CMAKE_DL_LIBS})
 target_compile_options(coflume_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link ${COFLUME_FUZZ_SANITIZERS}
                                                     -fno-omit-frame-pointer)
 

@@ -1,7 +1,7 @@
 # Bad scene: negative end time.
 # expect-line: 10
 # expect-key: end_time_s
-# expect-text: > 0
+# expect-text: (0, 1e+09], got -1
 # Still water at rest in a closed tank: the hydrostatic test of every wall model.
 name: still_water
 description: >

@@ -1,0 +1,27 @@
+# Bad scene: a communication step below the clock tick (1 ns)
+# expect-line: 24
+# expect-key: coupling.step_s
+# expect-text: expected a number in s, [1e-09, 1e+09]
+# (from tests/coupling/scenes/tiny_tank.yaml)
+name: tiny_tank
+end_time_s: 0.02
+d0_m: 0.02
+still_water_level_m: 0.2
+domain: {x_min_m: -0.05, x_max_m: 0.45, z_min_m: -0.05, z_max_m: 0.35}
+geometry:
+  walls:
+    - name: tank
+      points_m: [[0.0, 0.3], [0.0, 0.0], [0.4, 0.0], [0.4, 0.3]]
+  fills:
+    - name: water
+      polygon_m: [[0.0, 0.0], [0.4, 0.0], [0.4, 0.3], [0.0, 0.3]]
+      level_m: 0.2
+physics:
+  viscosity: {name: artificial_viscosity, alpha: 0.02}
+probes:
+  - {name: eta_mid, kind: surface_elevation, x_m: 0.2}
+  - {name: p_bottom, kind: point_pressure, x_m: 0.2, z_m: 0.1}
+coupling: {communication_step: fixed, step_s: 1.0e-12}
+output:
+  probe_interval_s: 0.005
+  snapshot_interval_s: 0.01
