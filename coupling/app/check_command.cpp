@@ -2,6 +2,7 @@
 // counts, memory, time step, estimated run time) without running it.
 #include "coupling/app/commands.hpp"
 #include "coupling/run/scene_summary.hpp"
+#include "coupling/scene/memory_limit.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
 
@@ -22,12 +23,15 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("scene", *scene_path, "scene file (YAML)")->required();
   auto no_timing = std::make_shared<bool>(false);
   cmd->add_option("--threads", *threads, "threads the estimate assumes (0: all cores)");
+  auto max_memory = std::make_shared<double>(0.0);
+  add_max_memory_option(*cmd, *max_memory);
   cmd->add_flag("--no-timing", *no_timing,
                 "do not step the scene to time it (half a second, or 3 steps where a step takes longer); "
                 "estimate from the benchmark's throughput for this CPU's lanes instead");
-  cmd->callback([scene_path, threads, no_timing] {
+  cmd->callback([scene_path, threads, no_timing, max_memory] {
     try {
       const scene::Scene s = scene::load_scene(*scene_path);
+      scene::check_scene_fits(s, scene::memory_limit(*max_memory));
       run::TimingBudget timing;
       if (*no_timing) timing.max_steps = 0;
       const run::SceneSummary summary = run::summarise_scene(s, *threads, timing);

@@ -11,6 +11,14 @@ int g_exit_code = 0;
 void set_exit_code(int code) { g_exit_code = code; }
 int exit_code() { return g_exit_code; }
 
+void add_max_memory_option(CLI::App& cmd, double& bytes) {
+  cmd.add_option("--max-memory", bytes,
+                 "refuse a scene whose estimated peak memory exceeds this (e.g. 4GB, 512MiB; default: the "
+                 "machine's available memory)")
+      ->transform(CLI::AsSizeValue(true))
+      ->check(CLI::PositiveNumber);
+}
+
 void register_all_commands(CLI::App& app) {
   register_run_command(app);
   register_check_command(app);

@@ -19,6 +19,10 @@ void register_theory_command(CLI::App& app);
 void register_controller_command(CLI::App& app);
 void register_replay_command(CLI::App& app);
 
+// `--max-memory SIZE` (e.g. 4GB, 512MiB; kB = 1000 B, KiB = 1024 B) into `bytes` (0 when not given:
+// the machine's available memory), for the commands that check a scene's memory estimate.
+void add_max_memory_option(CLI::App& cmd, double& bytes);
+
 void set_exit_code(int code);
 int exit_code();
 

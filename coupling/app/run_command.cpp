@@ -65,6 +65,7 @@ void register_run_command(CLI::App& app) {
                   "stop with a checkpoint after this many steps (0: run to the end)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", args->options.quiet, "no progress output");
+  add_max_memory_option(*cmd, args->options.max_memory_bytes);
   CLI::Option* monitor = cmd->add_option(
       "--monitor", args->monitors,
       "with --resume: set a physics.monitors key over the scene copy's, e.g. density_ratio_max=1.5 "

@@ -12,6 +12,7 @@
 #include "coupling/run/progress.hpp"
 #include "coupling/run/recorders.hpp"
 #include "coupling/run/stop_signals.hpp"
+#include "coupling/scene/memory_limit.hpp"
 #include "coupling/version.hpp"
 
 #include <fmt/format.h>
@@ -268,6 +269,7 @@ class CoupledRun {
 RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
   // 1. prepare: everything that can refuse the input, before anything is written.
   check_output_folder(options.out_dir, options.overwrite);
+  scene::check_scene_fits(scene, scene::memory_limit(options.max_memory_bytes));
   std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads);
   (void)master_options(scene);  // the run's clock can hold its times
   io::validate_signals(fluid->probe_signals());
@@ -275,7 +277,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
 
   // 2. open the output folder; until the run has started, a failure leaves it as it was.
   OutputFolder folder(options.out_dir, options.overwrite);
-  fs::copy_file(scene.source_file, options.out_dir / "scene.yaml");
+  write_file_atomically(options.out_dir / "scene.yaml", scene.source_text);  // the text that was checked
   json manifest{{"coflume_version", std::string(version())},
                 {"scene", {{"name", scene.name}, {"source_file", scene.source_file},
                            {"source_file_absolute", fs::absolute(scene.source_file).string()}}},
@@ -322,6 +324,7 @@ RunResult resume_run(const RunOptions& options) {
   for (const auto& [k, v] : options.monitor_overrides) monitors[k] = v;
   const scene::Scene scene = scene::load_scene_text_with_monitors(
       text, meta.at("scene_source_file").get<std::string>(), {monitors.begin(), monitors.end()});
+  scene::check_scene_fits(scene, scene::memory_limit(options.max_memory_bytes));
   FluidResume resume;
   if (manifest.contains("paddle_gauge_tare_m")) resume.paddle_gauge_tare_m = manifest["paddle_gauge_tare_m"].get<double>();
   std::unique_ptr<FluidSide> fluid = make_fluid_side(scene, options.threads, resume);

@@ -34,6 +34,8 @@ struct RunOptions {
   bool quiet = false;                  // no progress output
   std::int64_t stop_after_steps = 0;   // > 0: stop with a checkpoint after this many steps of this
                                        // invocation (a run chopped to fit a batch job's time limit)
+  double max_memory_bytes = 0.0;       // > 0: the memory the scene may take (`--max-memory`); 0: what
+                                       // the machine has available (scene::check_scene_fits)
   // Resume only: physics.monitors keys set over the scene copy's (`--monitor KEY=VALUE`), for a run
   // stopped by a monitor to go on from its last checkpoint with a wider bound. They are recorded in
   // the manifest's `resumed` entry and kept by later resumes unless set again.

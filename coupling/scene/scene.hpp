@@ -69,6 +69,8 @@ struct Scene {
   std::string fluid;           // sph | linear
   LinearFlumeRequest linear;   // fluid == linear only
   double d0_m = 0.0;
+  int d0_line = 0;             // where d0_m stands in the file (errors about the particle count)
+  std::string source_text;     // the scene's text as loaded (the run's copy, scene.yaml, is this)
   double still_water_level_m = 0.0;
   sph::Geometry geometry;
   sph::PhysicsConfig physics;
@@ -80,8 +82,15 @@ struct Scene {
   CouplingRequest coupling;
 };
 
+// The largest scene file read: a regular file (not a folder, device, FIFO or socket) of at most
+// this many bytes. The biggest shipped scene is a few kB; a wall of kMaxSceneVertices vertices
+// written out takes about 3 MB.
+inline constexpr std::size_t kMaxSceneFileBytes = std::size_t{8} << 20;
+
 // Loads and validates a scene; throws SceneError (file, line, key, expectation) on any problem.
 Scene load_scene(const std::string& path);
+// The text of a scene file within the bounds above; SceneError (line 0) otherwise.
+std::string read_scene_file(const std::string& path);
 Scene load_scene_text(const std::string& yaml_text, const std::string& file_label);
 
 // The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override (VALUE read as

@@ -115,6 +115,7 @@ Scene assemble(SceneInput in, const std::string& file, const YAML::Node& root) {
   s.fluid = std::move(in.fluid);
   s.linear = in.linear;
   s.d0_m = in.d0_m;
+  s.d0_line = line_of(root["d0_m"]);
   s.still_water_level_m = in.still_water_level_m;
   s.geometry.domain = in.domain;
   s.geometry.walls = std::move(in.geometry.walls);
@@ -163,7 +164,9 @@ Scene load_scene_text(const std::string& yaml_text, const std::string& file_labe
   LoadContext ctx{file_label};
   SceneInput in;
   scene_schema().load(root, in, ctx, "");
-  return assemble(std::move(in), file_label, root);
+  Scene s = assemble(std::move(in), file_label, root);
+  s.source_text = yaml_text;
+  return s;
 }
 
 Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
@@ -183,13 +186,28 @@ Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::str
   }
 }
 
-Scene load_scene(const std::string& path) {
-  std::ifstream file(path);
+std::string read_scene_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw SceneError(path, 0, "", "cannot open the scene file for reading: no such file");
+  if (fs::is_directory(st)) throw SceneError(path, 0, "", "expected a scene file, got a folder");
+  if (!fs::is_regular_file(st))
+    throw SceneError(path, 0, "", "expected a scene file, got a device, FIFO or socket (a scene is read whole "
+                                  "from a regular file)");
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw SceneError(path, 0, "", "cannot open the scene file for reading");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return load_scene_text(text.str(), path);
+  // Read at most one byte past the bound: a file that grows while it is read is still refused.
+  std::string text(kMaxSceneFileBytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > kMaxSceneFileBytes)
+    throw SceneError(path, 0, "", fmt::format("expected a scene file of at most {} bytes ({} MiB)",
+                                              kMaxSceneFileBytes, kMaxSceneFileBytes >> 20));
+  return text;
 }
+
+Scene load_scene(const std::string& path) { return load_scene_text(read_scene_file(path), path); }
 
 sph::FluidSetup build_fluid_setup(const Scene& scene) {
   sph::FluidSetup setup;

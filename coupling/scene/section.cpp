@@ -27,7 +27,14 @@ void LoadContext::fail(const YAML::Node& at, const std::string& key_path,
   throw SceneError(file, line_of(at), key_path, expected);
 }
 
+void LoadContext::count_value(const YAML::Node& at, const std::string& key_path) const {
+  if (++values_read > kMaxSceneValues)
+    fail(at, key_path,
+         fmt::format("expected a scene of at most {} values once YAML aliases are expanded", kMaxSceneValues));
+}
+
 int line_of(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;  // a key the file does not have
   const YAML::Mark m = node.Mark();
   return m.line < 0 ? 0 : m.line + 1;
 }
@@ -59,6 +66,7 @@ double read_real(const YAML::Node& n, const LoadContext& ctx, const std::string&
                  const std::string& unit, const Bounds& bounds) {
   if (!n.IsScalar())
     ctx.fail(n, path, fmt::format("expected a number{}, got {}", unit_text(unit), kind_of(n)));
+  ctx.count_value(n, path);
   double v = 0.0;
   if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v))
     ctx.fail(n, path,
@@ -124,6 +132,7 @@ std::string text_problem(std::string_view s, bool prose) {
 
 std::string read_scalar_text(const YAML::Node& n, const LoadContext& ctx, const std::string& path, bool prose) {
   if (!n.IsScalar()) ctx.fail(n, path, fmt::format("expected {}, got {}", prose ? "text" : "a name", kind_of(n)));
+  ctx.count_value(n, path);
   if (const std::string why = text_problem(n.Scalar(), prose); !why.empty()) ctx.fail(n, path, why);
   return n.Scalar();
 }
@@ -141,6 +150,7 @@ bool read_flag(const YAML::Node& n, const LoadContext& ctx, const std::string& p
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
     ctx.fail(n, path, "expected true or false");
+  ctx.count_value(n, path);
   return v;
 }
 
@@ -158,6 +168,12 @@ std::vector<Vec2> read_points(const YAML::Node& n, const LoadContext& ctx, const
     ctx.fail(n, path, fmt::format("expected a list of points [[x, z], ...]{}", unit_text(unit)));
   if (n.size() < min_count)
     ctx.fail(n, path, fmt::format("expected at least {} points, got {}", min_count, n.size()));
+  ctx.vertices_read += n.size();
+  if (ctx.vertices_read > kMaxSceneVertices)
+    ctx.fail(n, path,
+             fmt::format("expected at most {} polygon and polyline vertices in the whole scene once YAML "
+                         "aliases are expanded; this list brings them to {}",
+                         kMaxSceneVertices, ctx.vertices_read));
   std::vector<Vec2> pts;
   for (std::size_t i = 0; i < n.size(); ++i)
     pts.push_back(read_point(n[i], ctx, fmt::format("{}[{}]", path, i), unit));

@@ -42,14 +42,25 @@ struct Bounds {
   std::string text() const;  // e.g. "(0, 1]", "> 0", "any"
 };
 
-// What a load needs to report an error.
+// The most a scene may hold once YAML aliases are expanded: every value the schema reads (a number,
+// a name, a flag) counts, and every vertex of a wall, fill or probe polygon. An alias repeats what it
+// names without costing bytes in the file, so the file-size bound alone cannot stop a scene that
+// expands to millions of points.
+inline constexpr std::size_t kMaxSceneValues = 1'000'000;
+inline constexpr std::size_t kMaxSceneVertices = 100'000;
+
+// What a load needs to report an error, and what it has read so far (the bounds above).
 struct LoadContext {
   std::string file;
+  mutable std::size_t values_read = 0;
+  mutable std::size_t vertices_read = 0;
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key_path,
                          const std::string& expected) const;
+  // Counts one value read at `at`; fails past kMaxSceneValues.
+  void count_value(const YAML::Node& at, const std::string& key_path) const;
 };
 
-int line_of(const YAML::Node& node);  // 1-based, 0 when the node has no position
+int line_of(const YAML::Node& node);  // 1-based, 0 when the node has no position or is absent
 std::string join_path(const std::string& path, const std::string& key);
 std::string join_names(const std::vector<std::string>& names);  // "a, b, c"
 

@@ -19,6 +19,8 @@ bool is_closed(const WallPolyline& wall) { return wall.points.size() > 2 && wall
 int intervals_for(double length_m, double spacing_m) {
   return std::max(1, static_cast<int>(std::lround(length_m / spacing_m)));
 }
+// The same count in double, for the estimates (no int to overflow).
+double intervals_counted(double length_m, double spacing_m) { return std::max(1.0, std::round(length_m / spacing_m)); }
 
 // Unit normal at every vertex of the polyline (averaged at interior vertices and at the join of a
 // closed polyline) and the mitre factor 1 / (n_vertex . n_segment) that keeps offset layers parallel.
@@ -80,6 +82,34 @@ double first_layer_offset_m(const PhysicsConfig& physics, double d0_m) {
   return physics.walls.name == AdamiWalls::kName ? AdamiWalls::kFirstLayerOffsetInD0 * d0_m : 0.0;
 }
 
+namespace {
+// The wall's layer polyline `offset_m` behind it, mitred at the vertices (append_wall_particles).
+std::vector<Vec2> offset_polyline(const WallPolyline& wall, const VertexNormals& vn, double offset_m) {
+  std::vector<Vec2> q(wall.points.size());
+  for (std::size_t k = 0; k < q.size(); ++k) q[k] = wall.points[k] - offset_m * vn.mitre[k] * vn.normal[k];
+  return q;
+}
+}  // namespace
+
+double count_wall_particles(const WallPolyline& wall, double spacing_m, int layers, double d0_m,
+                            double first_offset_m) {
+  validate_wall(wall);
+  const VertexNormals vn = vertex_normals(wall);
+  const auto& p = wall.points;
+  double count = 0.0;
+  for (int layer = 0; layer < layers; ++layer) {
+    const std::vector<Vec2> q = offset_polyline(wall, vn, first_offset_m + layer * d0_m);
+    for (std::size_t s = 0; s + 1 < p.size(); ++s)
+      if ((q[s + 1] - q[s]).dot(p[s + 1] - p[s]) > 0.0) count += intervals_counted((q[s + 1] - q[s]).norm(), spacing_m);
+    if (!is_closed(wall)) count += 1.0;
+  }
+  return count;
+}
+
+double count_paddle_particles(const PaddleSpec& paddle, double spacing_m, int layers) {
+  return layers * (intervals_counted(paddle.z_top_m - paddle.z_bottom_m, spacing_m) + 1.0);
+}
+
 void append_wall_particles(const WallPolyline& wall, double spacing_m, int layers, double d0_m,
                            double first_offset_m, double rho0_kg_m3, std::uint16_t structure,
                            std::vector<SeedParticle>& out, std::vector<double>* depths_m) {
@@ -91,8 +121,7 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
   for (int layer = 0; layer < layers; ++layer) {
     const double offset_m = first_offset_m + layer * d0_m;
     const std::size_t layer_begin = out.size();
-    std::vector<Vec2> q(p.size());
-    for (std::size_t k = 0; k < p.size(); ++k) q[k] = p[k] - offset_m * vn.mitre[k] * vn.normal[k];
+    const std::vector<Vec2> q = offset_polyline(wall, vn, offset_m);
     // The interval between particles on each segment and the wall-line vector (length along the
     // unit normal) of half an interval: a particle stands for half of each interval it joins.
     std::vector<double> interval(segments);

@@ -43,6 +43,12 @@ void drop_layers_poking_out(const std::vector<ClearanceSegment>& solids, std::si
                             const std::vector<double>& depths_m, double d0_m,
                             std::vector<SeedParticle>& particles);
 
+// How many particles append_wall_particles and append_paddle_particles lay, counted without laying
+// them (in double: a hostile spacing must not overflow a count); validate_wall's errors included.
+double count_wall_particles(const WallPolyline& wall, double spacing_m, int layers, double d0_m,
+                            double first_offset_m);
+double count_paddle_particles(const PaddleSpec& paddle, double spacing_m, int layers);
+
 // The layers the builder lays for these physics: walls.layers, and with adami_walls at least as
 // many as fill the kernel support of the first fluid row (AdamiWalls::layers_to_fill_support).
 int boundary_layers(const PhysicsConfig& physics, double d0_m);
