@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs CoFlume's build and run dependencies from Debian 12 packages, non-interactively.
 # Idempotent: packages already present are left alone and nothing is fetched when all are there.
+#   scripts/setup.sh          what the build, the tests and the studies need
+#   scripts/setup.sh --fuzz   also clang with libFuzzer and its OpenMP runtime (scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,12 @@ packages=(
   libzip-dev libtinyxml2-dev nlohmann-json3-dev zlib1g-dev zip unzip
   python3 python3-numpy python3-matplotlib python3-h5py
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-dev libomp-dev)
+elif [ $# -gt 0 ]; then
+  echo "setup: unknown option '$1' (expected --fuzz or nothing)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@
 #include "coupling/io/signal_name.hpp"
 
 #include "sph/physics/registry.hpp"
+#include "sph/setup/polygon_geometry.hpp"
 #include "wavemaker/registry.hpp"
 
 #include <fmt/format.h>
@@ -453,6 +454,30 @@ void check_probe_name(const ProbeRequest& p, const YAML::Node& node, const std::
              fmt::format("expected a probe name that can head a column: {}; got '{}'", io::signal_name_rule, p.name));
 }
 
+// A polygon (closed) or wall polyline must not cross or touch itself: the builder's even-odd fill
+// would half fill a bow tie, and a wall's layers would overlap. A repeated first vertex at the end
+// closes the ring and is not an edge of its own.
+void check_simple(const std::vector<sph::Vec2>& points, bool closed, const YAML::Node& node, const std::string& path,
+                  const LoadContext& ctx) {
+  std::vector<sph::Vec2> ring = points;
+  if (ring.size() > 2 && ring.front() == ring.back()) {
+    ring.pop_back();
+    closed = true;
+  }
+  std::optional<sph::EdgeCrossing> c;
+  try {
+    c = sph::first_self_crossing(ring, closed);
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(node, path, std::string("expected a simple polygon that can be checked: ") + e.what());
+  }
+  if (!c) return;
+  const auto edge = [&](std::size_t e) { return fmt::format("edge {} (points {}-{})", e, e, (e + 1) % ring.size()); };
+  ctx.fail(node[c->first_edge], fmt::format("{}[{}]", path, c->first_edge),
+           fmt::format("expected a {} that does not cross itself; {} and {} meet at ({:g}, {:g})",
+                       closed ? "polygon" : "polyline", edge(c->first_edge), edge(c->second_edge), c->at_m.x(),
+                       c->at_m.y()));
+}
+
 // Cross-section checks that need the whole scene: everything inside the domain, names resolve.
 // The linear flume has no geometry: only elevation probes along [0, length].
 void check_linear_scene(const SceneInput& s, const YAML::Node& root, const LoadContext& ctx) {
@@ -503,6 +528,7 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
       if (!inside(d, w.points[k]))
         ctx.fail(geo["walls"][i]["points_m"][k], fmt::format("{}.points_m[{}]", path, k),
                  outside(w.points[k]));
+    check_simple(w.points, false, geo["walls"][i]["points_m"], path + ".points_m", ctx);
   }
   for (std::size_t i = 0; i < s.geometry.fills.size(); ++i) {
     const auto& f = s.geometry.fills[i];
@@ -511,6 +537,7 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
         ctx.fail(geo["fills"][i]["polygon_m"][k],
                  fmt::format("geometry.fills[{}].polygon_m[{}]", i, k),
                  "fluid outside the domain: " + outside(f.polygon[k]));
+    check_simple(f.polygon, true, geo["fills"][i]["polygon_m"], fmt::format("geometry.fills[{}].polygon_m", i), ctx);
   }
   if (s.geometry.paddle) {
     const auto& p = *s.geometry.paddle;
@@ -544,6 +571,7 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
       if (!inside(d, p.region_m[k]))
         ctx.fail(node["region_m"][k], fmt::format("{}.region_m[{}]", path, k),
                  "probe outside the domain: " + outside(p.region_m[k]));
+    if (!p.region_m.empty()) check_simple(p.region_m, true, node["region_m"], path + ".region_m", ctx);
     if (p.kind == "run_up" && (!inside(d, p.from_m) || !inside(d, p.to_m)))
       ctx.fail(node["from_m"], path + ".from_m", "probe outside the domain");
   }

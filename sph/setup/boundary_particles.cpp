@@ -82,6 +82,27 @@ double first_layer_offset_m(const PhysicsConfig& physics, double d0_m) {
   return physics.walls.name == AdamiWalls::kName ? AdamiWalls::kFirstLayerOffsetInD0 * d0_m : 0.0;
 }
 
+WallPolyline resampled_wall(const WallPolyline& wall, double spacing_m) {
+  const auto& p = wall.points;
+  WallPolyline out{wall.name, {p.front()}};
+  auto& q = out.points;
+  const auto straight_on = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    const Vec2 u = b - a, v = c - b;
+    const double cross = u.x() * v.y() - u.y() * v.x();
+    return u.dot(v) > 0.0 && std::abs(cross) <= 1e-9 * u.norm() * v.norm();
+  };
+  for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+    if ((p[k] - q.back()).norm() < spacing_m) continue;
+    if (straight_on(q.back(), p[k], p[k + 1])) continue;
+    q.push_back(p[k]);
+  }
+  if (q.size() > 1 && (p.back() - q.back()).norm() < spacing_m) q.pop_back();
+  q.push_back(p.back());
+  // A closed wall whose ring collapsed to fewer than three distinct points keeps its drawing.
+  if (is_closed(wall) && q.size() < 4) return wall;
+  return out;
+}
+
 namespace {
 // The wall's layer polyline `offset_m` behind it, mitred at the vertices (append_wall_particles).
 std::vector<Vec2> offset_polyline(const WallPolyline& wall, const VertexNormals& vn, double offset_m) {

@@ -43,6 +43,14 @@ void drop_layers_poking_out(const std::vector<ClearanceSegment>& solids, std::si
                             const std::vector<double>& depths_m, double d0_m,
                             std::vector<SeedParticle>& particles);
 
+// The wall as the builder lays it (after validate_wall): interior vertices closer than spacing_m to
+// the last vertex kept are merged into it (an end point stays, and takes the place of a kept interior
+// vertex within spacing_m of it), and interior vertices where the polyline runs straight on (the
+// turn below 1e-9 rad) are dropped. A wall drawn with many points then lays the particles of the
+// same wall drawn with few: exactly so for a straight one, within one spacing of the drawn line for
+// a curve, instead of a particle at every vertex however close.
+WallPolyline resampled_wall(const WallPolyline& wall, double spacing_m);
+
 // How many particles append_wall_particles and append_paddle_particles lay, counted without laying
 // them (in double: a hostile spacing must not overflow a count); validate_wall's errors included.
 double count_wall_particles(const WallPolyline& wall, double spacing_m, int layers, double d0_m,

@@ -79,8 +79,11 @@ void check_boundary_inside(const std::vector<SeedParticle>& particles, std::size
 
 }  // namespace
 
-void build_initial_state(const Geometry& geometry, FluidSetup& setup) {
-  validate_inputs(geometry, setup);
+void build_initial_state(const Geometry& drawn, FluidSetup& setup) {
+  validate_inputs(drawn, setup);
+  // The walls as laid: vertices closer than the boundary spacing merged (resampled_wall).
+  Geometry geometry = drawn;
+  for (WallPolyline& wall : geometry.walls) wall = resampled_wall(wall, setup.physics.walls.spacing_coef * setup.d0_m);
   const Domain& domain = geometry.domain;
   const double d0 = setup.d0_m;
   const EquationOfState& eos = setup.physics.eos;

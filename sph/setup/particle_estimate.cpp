@@ -48,8 +48,10 @@ ParticleEstimate estimate_particles(const Geometry& geometry, double d0_m, const
   const double spacing_m = physics.walls.spacing_coef * d0_m;
   const int layers = boundary_layers(physics, d0_m);
   const double first_offset_m = first_layer_offset_m(physics, d0_m);
-  for (const WallPolyline& wall : geometry.walls)
-    e.boundary += count_wall_particles(wall, spacing_m, layers, d0_m, first_offset_m);
+  for (const WallPolyline& wall : geometry.walls) {
+    validate_wall(wall);
+    e.boundary += count_wall_particles(resampled_wall(wall, spacing_m), spacing_m, layers, d0_m, first_offset_m);
+  }
   if (geometry.paddle.present) e.boundary += count_paddle_particles(geometry.paddle, spacing_m, layers);
   return e;
 }

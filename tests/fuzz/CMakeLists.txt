@@ -1,4 +1,5 @@
-# libFuzzer targets (issue 6): scene_fuzzer (coupling/scene) and model_description_fuzzer
+# libFuzzer targets: scene_fuzzer (coupling/scene), scene_build_fuzzer (the scene loaded, held to
+# its particle estimate and built: flume check's work) and model_description_fuzzer
 # (coupling/fmu/model_description). Built only with -DCOFLUME_FUZZ=ON and clang; see
 # docs/robustness.md and scripts/fuzz.sh. Everything the parsers reach is compiled with coverage
 # instrumentation (-fsanitize=fuzzer-no-link) and ASan + UBSan, so a memory or UB bug anywhere on
@@ -44,5 +45,6 @@ function(coflume_fuzzer name)
 endfunction()
 
 coflume_fuzzer(scene_fuzzer)
+coflume_fuzzer(scene_build_fuzzer)
 coflume_fuzzer(model_description_fuzzer)
-add_custom_target(coflume_fuzzers DEPENDS scene_fuzzer model_description_fuzzer)
+add_custom_target(coflume_fuzzers DEPENDS scene_fuzzer scene_build_fuzzer model_description_fuzzer)

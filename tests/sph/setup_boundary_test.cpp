@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <string>
 
 namespace coflume::sph {
 namespace {
@@ -188,6 +190,72 @@ TEST(SetupBoundary, ClosedPolylineDoesNotRepeatItsFirstPoint) {
     ASSERT_NEAR(b.normal.norm(), 1.0, 1e-14);
     ASSERT_GT((b.position - Vec2(1.0, 0.3)).dot(b.normal), 0.0);
   }
+}
+
+}  // namespace
+}  // namespace coflume::sph
+
+namespace coflume::sph {
+namespace {
+
+bool same_particles(const std::vector<SeedParticle>& a, const std::vector<SeedParticle>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].position != b[k].position || a[k].normal != b[k].normal || a[k].role != b[k].role ||
+        a[k].wall_length_m != b[k].wall_length_m || a[k].density_kg_m3 != b[k].density_kg_m3)
+      return false;
+  return true;
+}
+
+// The box tank's floor drawn with a vertex every 0.1 d0 (200 times the vertices) builds exactly the
+// state of the floor drawn with its two corners: the straight-on vertices are dropped, the close
+// ones merged, for every wall model's layers.
+TEST(WallResampling, ADenselyDrawnStraightWallLaysTheParticlesOfTheSparseOne) {
+  for (const char* walls : {"repulsive_walls", "dynamic_boundary", "adami_walls"}) {
+    SCOPED_TRACE(walls);
+    Geometry sparse = test::box_tank();
+    sparse.domain = Domain{-0.1, 2.1, -0.1, 1.1};  // room for the layers behind the walls
+    Geometry dense = sparse;
+    std::vector<Vec2> p{Vec2(0.0, 1.0), Vec2(0.0, 0.0)};
+    for (int k = 1; k < 2000; ++k) p.emplace_back(0.001 * k, 0.0);
+    p.emplace_back(2.0, 0.0);
+    p.emplace_back(2.0, 1.0);
+    dense.walls[0].points = p;
+    FluidSetup a = test::setup_with_d0(0.01), b = test::setup_with_d0(0.01);
+    a.physics.walls.name = b.physics.walls.name = walls;
+    if (std::string(walls) == "dynamic_boundary") a.physics.walls.layers = b.physics.walls.layers = 3;
+    build_initial_state(sparse, a);
+    build_initial_state(dense, b);
+    EXPECT_TRUE(same_particles(a.particles, b.particles));
+    EXPECT_EQ(a.particles.size(), b.particles.size());
+  }
+}
+
+// A quarter circle of radius 0.5 m drawn with 3000 points (0.026 spacings apart) lays particles
+// about one spacing apart along it, not one at every vertex: the arc length over the spacing within
+// 3, and no two neighbours closer than half a spacing.
+TEST(WallResampling, ADenselyDrawnCurveIsLaidAtTheBoundarySpacing) {
+  const auto arc = [](int points) {
+    std::vector<Vec2> p;
+    for (int k = 0; k < points; ++k) {
+      const double a = 0.5 * std::numbers::pi * k / (points - 1);
+      p.emplace_back(1.0 + 0.5 * std::sin(a), 0.5 - 0.5 * std::cos(a));
+    }
+    return p;
+  };
+  const auto boundary_of = [&](int points) {
+    Geometry g = test::box_tank(0.2);
+    g.walls.push_back(WallPolyline{"bowl", arc(points)});
+    FluidSetup s = test::setup_with_d0(0.01);
+    build_initial_state(g, s);
+    std::vector<Vec2> out;
+    for (const auto& q : s.particles)
+      if (q.role == ParticleRole::wall && q.structure == 1) out.push_back(q.position);
+    return out;
+  };
+  const auto dense = boundary_of(3000);
+  EXPECT_NEAR(static_cast<double>(dense.size()), 0.25 * std::numbers::pi / 0.01 + 1.0, 3.0);  // arc / spacing
+  for (std::size_t k = 1; k < dense.size(); ++k) EXPECT_GT((dense[k] - dense[k - 1]).norm(), 0.5 * 0.01) << k;
 }
 
 }  // namespace

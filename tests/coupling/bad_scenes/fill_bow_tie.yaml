@@ -1,0 +1,26 @@
+# Bad scene: a self-crossing (bow-tie) fill polygon, which the even-odd rule would half fill
+# expect-line: 17
+# expect-key: geometry.fills[0].polygon_m[0]
+# expect-text: expected a polygon that does not cross itself; edge 0 (points 0-1) and edge 2 (points 2-3) meet at (0.2, 0.15)
+# (from tests/coupling/scenes/tiny_tank.yaml)
+name: tiny_tank
+end_time_s: 0.02
+d0_m: 0.02
+still_water_level_m: 0.2
+domain: {x_min_m: -0.05, x_max_m: 0.45, z_min_m: -0.05, z_max_m: 0.35}
+geometry:
+  walls:
+    - name: tank
+      points_m: [[0.0, 0.3], [0.0, 0.0], [0.4, 0.0], [0.4, 0.3]]
+  fills:
+    - name: water
+      polygon_m: [[0.0, 0.0], [0.4, 0.3], [0.4, 0.0], [0.0, 0.3]]
+      level_m: 0.2
+physics:
+  viscosity: {name: artificial_viscosity, alpha: 0.02}
+probes:
+  - {name: eta_mid, kind: surface_elevation, x_m: 0.2}
+  - {name: p_bottom, kind: point_pressure, x_m: 0.2, z_m: 0.1}
+output:
+  probe_interval_s: 0.005
+  snapshot_interval_s: 0.01
