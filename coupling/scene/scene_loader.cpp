@@ -234,6 +234,13 @@ std::string scene_format_markdown() {
       "Unknown keys, wrong types, values out of bounds, keys that do not apply to the chosen "
       "option, missing required keys, and geometry or probes outside the domain are errors that "
       "name the file, line, key and what was expected; nothing is run or written.\n\n"
+      "Limits: a scene is a regular file of at most 8 MiB; once YAML aliases are expanded it may hold "
+      "at most 1,000,000 values and 100,000 wall, fill and probe-polygon vertices in all. Names are "
+      "UTF-8 without control characters (probe names also without whitespace, `,`, `\"` and `/`: they "
+      "head the CSV columns); polygons and wall polylines must not cross themselves. `flume check` and "
+      "`flume run` estimate the particles from the geometry before building and refuse, at `d0_m`, a "
+      "scene whose estimated peak memory (64 MiB + 512 bytes per particle) exceeds the available memory "
+      "or `--max-memory`. Wall vertices closer than the boundary spacing are merged (docs/robustness.md).\n\n"
       "Sections with a `name` (or `kind`) key choose one registered option; keys marked with "
       "\"applies to\" are accepted only for those options. A section left out takes its "
       "defaults, which are the seed study's choices.\n";
