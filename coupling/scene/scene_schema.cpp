@@ -21,6 +21,10 @@ namespace {
 
 // A step of the run's clock: at least one tick (1 ns), at most the longest run (coupling/cosim/time.hpp).
 const Bounds kClockStep = Bounds::closed(cosim::seconds_per_tick, cosim::max_scene_time_s);
+// A time scale of the controller (a wave period, a loop's corner period or time constant): at least
+// 1 ms. Its ODE solver (Adams-Moulton) fails on loops faster than about a microsecond, and no
+// wavemaker's are near either.
+const Bounds kControllerTime = Bounds::at_least(1e-3);
 
 std::vector<std::string> to_strings(std::span<const std::string_view> names) {
   return {names.begin(), names.end()};
@@ -278,7 +282,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                     "second-order paddle motion; jonswap / pierson_moskowitz: irregular, fixed seed; "
                     "from_file: paddle motion from a CSV (t_s, x_m)")
           .real("period_s", &wavemaker::GenerationConfig::period_s, "s", std::nullopt,
-                Bounds::positive(), "wave period T", regular)
+                kControllerTime, "wave period T", regular)
           .real("height_m", &wavemaker::GenerationConfig::height_m, "m", std::nullopt,
                 Bounds::non_negative(), "wave height H", regular)
           .real("phase_rad", &wavemaker::GenerationConfig::phase_rad, "rad", 0.0, Bounds::none(),
@@ -288,7 +292,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
           .real("significant_height_m", &wavemaker::GenerationConfig::significant_height_m, "m",
                 std::nullopt, Bounds::positive(), "spectral significant height H_m0", spectral)
           .real("peak_period_s", &wavemaker::GenerationConfig::peak_period_s, "s", std::nullopt,
-                Bounds::positive(), "spectral peak period T_p", spectral)
+                kControllerTime, "spectral peak period T_p", spectral)
           .real("peak_enhancement", &wavemaker::GenerationConfig::peak_enhancement, "", 3.3,
                 Bounds::closed(1.0, 10.0), "JONSWAP gamma", {"jonswap"})
           .real("min_frequency_hz", &wavemaker::GenerationConfig::min_frequency_hz, "Hz",
@@ -325,7 +329,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                 "(docs/wavemaker.md section 3, Mean-level compensation); 0 = off",
                 {"shallow_water_gain", "rational_fit", "user_rational"})
           .real("mean_level_time_constant_s", &wavemaker::AbsorptionConfig::mean_level_time_constant_s, "s",
-                std::numeric_limits<double>::quiet_NaN(), Bounds::positive(),
+                std::numeric_limits<double>::quiet_NaN(), kControllerTime,
                 "time constant of the estimate's low-pass (default mean_level_period_s / 2)",
                 {"shallow_water_gain", "rational_fit", "user_rational"});
   auto drift =
@@ -335,15 +339,15 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                     "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
                     "X' = U - X/tau; event_return: ease back past a threshold; none")
           .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s", 100.0,
-                Bounds::positive(), "2 pi / omega_c; keep omega_c <= omega/50 unless folded (fold_period_s, docs/wavemaker.md section 3)", {"pi_position_loop"})
+                kControllerTime, "2 pi / omega_c; keep omega_c <= omega/50 unless folded (fold_period_s, docs/wavemaker.md section 3)", {"pi_position_loop"})
           .real("damping_ratio", &wavemaker::DriftConfig::damping_ratio, "", 0.70710678118654752,
                 Bounds::open_closed(0.0, 2.0), "zeta", {"pi_position_loop"})
           .real("time_constant_s", &wavemaker::DriftConfig::time_constant_s, "s", 30.0,
-                Bounds::positive(), "tau_d", {"leaky_integrator"})
+                kControllerTime, "tau_d", {"leaky_integrator"})
           .real("return_threshold_m", &wavemaker::DriftConfig::return_threshold_m, "m", 0.05,
                 Bounds::positive(), "|X_c| that starts a return", {"event_return"})
           .real("return_duration_s", &wavemaker::DriftConfig::return_duration_s, "s", 2.0,
-                Bounds::positive(), "duration of the return ramp", {"event_return"})
+                kControllerTime, "duration of the return ramp", {"event_return"})
           .real("fold_period_s", &wavemaker::DriftConfig::fold_period_s, "s", 0.0, Bounds::non_negative(),
                 "design period at which the absorption filter undoes the loop's gain and phase lead "
                 "(THEORY.md section 3: fold it into the filter design), so a faster corner costs no "

@@ -57,6 +57,9 @@ TEST(ParticleEstimate, BoundsWhatTheBuilderLaysForEveryShippedScene) {
 // The peak resident memory of a real run (the child's ru_maxrss: build, first steps, output) stays
 // below the estimate the run was admitted with: 0.4 M particles, two steps.
 TEST(ParticleEstimate, PeakMemoryOfARunStaysBelowTheEstimate) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine inflate the resident memory measured here";
+#endif
   const fs::path dir = fs::temp_directory_path() / "coflume_scene_fits_peak";
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -1,7 +1,7 @@
 # Bad scene: a mean-level compensation whose low-pass has no time constant.
 # expect-line: 31
 # expect-key: controller.absorption.mean_level_time_constant_s
-# expect-text: > 0
+# expect-text: expected a number in s, >= 0.001, got 0
 # A small piston wave flume: regular waves of the seed's period over the seed's depth, generated
 # by the piston controller with active absorption and drift correction, running up a 1:4 beach.
 # Coarse (H/d0 = 5) so that it runs in about a minute on 2 cores: the default scene of the README.
