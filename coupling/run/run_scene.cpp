@@ -295,6 +295,9 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
 
 RunResult resume_run(const RunOptions& options) {
   const fs::path& dir = options.out_dir;
+  if (!fs::is_directory(dir))
+    throw CheckpointError(fmt::format("'{}' is not a run folder (no such folder)", dir.string()));
+  const FolderLock lock(dir);  // one writer: a second resume of the same folder is refused here
   json manifest;
   try {
     manifest = json::parse(read_text(dir / "manifest.json"));

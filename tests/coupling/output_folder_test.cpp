@@ -4,6 +4,7 @@
 #include "coupling/run/output_folder.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -82,8 +83,10 @@ TEST(OutputFolder, CommitKeepsTheNewRunAndDeletesTheEarlierOne) {
     folder.commit();
     write(out / "probes.csv", "written after the start");
   }
-  EXPECT_EQ(tree_of(out), (std::map<std::string, std::string>{{"manifest.json", "new"},
-                                                               {"probes.csv", "written after the start"}}));
+  auto tree = tree_of(out);
+  EXPECT_EQ(tree[kLockFileName], std::to_string(::getpid()));  // the last writer's pid stays in the lock file
+  tree.erase(kLockFileName);
+  EXPECT_EQ(tree, (std::map<std::string, std::string>{{"manifest.json", "new"}, {"probes.csv", "written after the start"}}));
 }
 
 TEST(OutputFolder, AnEmptyFolderThatExistedStaysAndIsEmptiedAgain) {
@@ -95,6 +98,39 @@ TEST(OutputFolder, AnEmptyFolderThatExistedStaysAndIsEmptiedAgain) {
   }
   EXPECT_TRUE(fs::is_directory(out));
   EXPECT_TRUE(fs::is_empty(out));
+}
+
+// One writer per folder: while this process holds a folder's lock, a fresh run with --overwrite, a
+// resume and a replay into it are refused at once (exit 2) naming the folder and this pid, and the
+// folder is left as it was; once the lock is released (as when a writer is killed) a run goes ahead.
+TEST(FolderLock, ASecondWriterIsRefusedNamingTheHolderAndTouchesNothing) {
+  const fs::path out = fresh_dir("locked");
+  const std::string tiny = std::string(COFLUME_SOURCE_DIR) + "/tests/coupling/scenes/tiny_tank.yaml";
+  ASSERT_EQ(std::system((kFlume + " run " + tiny + " --out " + out.string() + " --quiet > /dev/null 2>&1").c_str()), 0);
+  // A run with a controller, for the replay.
+  const fs::path source = fresh_dir("locked_source");
+  const std::string paddle = std::string(COFLUME_SOURCE_DIR) + "/tests/coupling/scenes/tiny_paddle_flume.yaml";
+  ASSERT_EQ(std::system((kFlume + " run " + paddle + " --out " + source.string() + " --quiet > /dev/null 2>&1").c_str()), 0);
+  const fs::path log = fresh_dir("locked_stderr.txt");
+  {
+    const FolderLock held(out);
+    const auto before = tree_of(out);
+    for (const std::string& cmd :
+         {kFlume + " run " + tiny + " --out " + out.string() + " --overwrite --quiet",
+          kFlume + " run --resume " + out.string() + " --quiet",
+          kFlume + " replay " + source.string() + " --out " + out.string() + " --overwrite"}) {
+      SCOPED_TRACE(cmd);
+      const int rc = std::system((cmd + " > /dev/null 2> " + log.string()).c_str());
+      std::ifstream in(log);
+      const std::string err((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_EQ(WEXITSTATUS(rc), 2) << err;
+      EXPECT_NE(err.find("is in use by another flume process (pid " + std::to_string(::getpid()) + ")"),
+                std::string::npos) << err;
+      EXPECT_EQ(tree_of(out), before);
+    }
+  }
+  // Released: the same overwrite runs.
+  EXPECT_EQ(std::system((kFlume + " run " + tiny + " --out " + out.string() + " --overwrite --quiet > /dev/null 2>&1").c_str()), 0);
 }
 
 // `flume check` and `flume run` give every bad scene the same verdict (exit 2: refused input), and
