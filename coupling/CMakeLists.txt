@@ -7,6 +7,15 @@ list(FILTER COFLUME_COUPLING_SOURCES EXCLUDE REGEX "/(app|fmu_export)/")
 add_library(coflume_coupling STATIC ${COFLUME_COUPLING_SOURCES})
 target_include_directories(coflume_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(coflume_coupling PRIVATE COFLUME_VERSION="${PROJECT_VERSION}")
+# The commit the build came from (flume --version, the manifest), refreshed at every build.
+set(COFLUME_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/coflume_commit.hpp)
+add_custom_target(coflume_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${COFLUME_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/scripts/commit_header.cmake
+  BYPRODUCTS ${COFLUME_COMMIT_HEADER}
+  COMMENT "Recording the git commit")
+add_dependencies(coflume_coupling coflume_commit)
+target_include_directories(coflume_coupling PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(coflume_coupling PUBLIC coflume_sph coflume_wavemaker yaml-cpp fmt::fmt
   nlohmann_json::nlohmann_json tinyxml2::tinyxml2 ZLIB::ZLIB ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES} ${CMAKE_DL_LIBS})
 

@@ -38,7 +38,8 @@ void prefer_passive_waiting(char** argv) {
 int main(int argc, char** argv) {
   prefer_passive_waiting(argv);
   CLI::App app{"flume: a co-simulated numerical wave flume (2D SPH fluid + piston wavemaker controller)"};
-  app.set_version_flag("--version", std::string(coflume::version()));
+  app.set_version_flag("--version", "flume " + std::string(coflume::version()) + " (commit " +
+                                        std::string(coflume::commit()) + ")");
   app.require_subcommand(1);
   coflume::app::register_all_commands(app);
   try {

@@ -142,6 +142,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
 
   OutputFolder folder(options.out_dir, options.overwrite);
   json summary{{"coflume_version", std::string(version())},
+               {"coflume_commit", std::string(commit())},
                {"status", "running"},
                {"source_run", fs::absolute(options.run_dir).string()},
                {"source_run_status", run.manifest.value("status", "unknown")},

@@ -170,6 +170,7 @@ class CoupledRun {
     }
     c.meta = {{"format", kCheckpointFormat},
               {"coflume_version", std::string(version())},
+              {"coflume_commit", std::string(commit())},
               {"scene_crc32", scene_crc32_},
               {"scene_source_file", fs::absolute(scene_.source_file).string()},
               {"time_s", cosim::to_seconds(master_.time())},
@@ -279,6 +280,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options) {
   OutputFolder folder(options.out_dir, options.overwrite);
   write_file_atomically(options.out_dir / "scene.yaml", scene.source_text);  // the text that was checked
   json manifest{{"coflume_version", std::string(version())},
+                {"coflume_commit", std::string(commit())},
                 {"scene", {{"name", scene.name}, {"source_file", scene.source_file},
                            {"source_file_absolute", fs::absolute(scene.source_file).string()}}},
                 {"fluid", scene.fluid},
@@ -335,6 +337,7 @@ RunResult resume_run(const RunOptions& options) {
   manifest["status"] = "running";
   for (const char* stale : {"signal", "stopped_at_s", "error", "failed_at_s", "last_good"}) manifest.erase(stale);
   json entry{{"from_s", meta.at("time_s")}, {"steps", meta.at("steps")}, {"utc", utc_now()},
+             {"coflume_version", std::string(version())}, {"coflume_commit", std::string(commit())},
              {"machine", machine_description()}};
   if (!monitors.empty()) entry["monitors"] = monitors;
   manifest["resumed"].push_back(entry);

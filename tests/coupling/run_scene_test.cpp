@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 namespace coflume::run {
 namespace {
@@ -140,6 +141,34 @@ TEST(FlumeCommand, CheckPrintsParticleCountsAndExitsZero) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("particles:"), std::string::npos) << text;
   EXPECT_NE(text.find("active physics:"), std::string::npos) << text;
+}
+
+// flume --version names the commit the build came from (the checkout's own HEAD when built from one),
+// and the manifest records the same version and commit.
+TEST(FlumeCommand, VersionAndManifestNameTheCommit) {
+  const fs::path txt = fresh_dir("version.txt");
+  ASSERT_EQ(std::system((kFlume + " --version > " + txt.string()).c_str()), 0);
+  std::ifstream in(txt);
+  std::string line;
+  std::getline(in, line);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(line, m, std::regex(R"(flume (\d+\.\d+\.\d+) \(commit ([0-9a-f]{12}(-dirty)?|unknown)\))")))
+      << line;
+  const std::string commit = m[2];
+  const fs::path head = fresh_dir("head.txt");
+  if (std::system(("git -C " + std::string(COFLUME_SOURCE_DIR) + " rev-parse --short=12 HEAD > " + head.string() +
+                   " 2> /dev/null").c_str()) == 0) {
+    std::ifstream h(head);
+    std::string want;
+    std::getline(h, want);
+    EXPECT_EQ(commit.substr(0, 12), want);
+  }
+  const fs::path out = fresh_dir("version_run");
+  run_scene(scene::load_scene(kTiny), {.out_dir = out, .quiet = true});
+  std::ifstream mf(out / "manifest.json");
+  const nlohmann::json manifest = nlohmann::json::parse(mf);
+  EXPECT_EQ(manifest.at("coflume_version").get<std::string>(), std::string(m[1]));
+  EXPECT_EQ(manifest.at("coflume_commit").get<std::string>(), commit);
 }
 
 // flume check times a few steps of the scene itself (the benchmark's figure is one physics on one
