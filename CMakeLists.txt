@@ -57,3 +57,14 @@ endif()
 if(COFLUME_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installation (cmake --install BUILD --prefix PREFIX): the flume command, the controller FMU, the
+# plot and study scripts (the installed flume finds plot_controller.py in share/coflume/scripts),
+# the example cases and the docs.
+include(GNUInstallDirs)
+install(TARGETS flume RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/coflume_piston_controller.fmu DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/fmu)
+install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/scripts USE_SOURCE_PERMISSIONS
+        FILES_MATCHING PATTERN "*.py" PATTERN "*.sh")
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/cases)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -22,6 +22,7 @@ target_link_libraries(coflume_coupling PUBLIC coflume_sph coflume_wavemaker yaml
 file(GLOB COFLUME_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(flume ${COFLUME_APP_SOURCES})
 target_link_libraries(flume PRIVATE coflume_coupling CLI11::CLI11)
+target_compile_definitions(flume PRIVATE COFLUME_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 set_target_properties(flume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # FMU import: libzip (unpack), tinyxml2 (modelDescription.xml), dl (load the binary).

@@ -38,3 +38,8 @@ option(COFLUME_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OF
 if(COFLUME_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The installed product, used from outside the source and build trees (cmake --install).
+add_test(NAME Install.InstalledFlumeRunsTheDefaultSceneAndFindsItsScripts
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.InstalledFlumeRunsTheDefaultSceneAndFindsItsScripts PROPERTIES TIMEOUT 300)

@@ -68,7 +68,11 @@ std::filesystem::path find_plot_script(const std::string& given) {
   if (!ec) {
     candidates.push_back(exe.parent_path() / "scripts" / "plot_controller.py");
     candidates.push_back(exe.parent_path().parent_path() / "scripts" / "plot_controller.py");
+    // Installed: PREFIX/bin/flume beside PREFIX/share/coflume/scripts (cmake --install).
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "coflume" / "scripts" / "plot_controller.py");
   }
+  // Built from a source tree, in any build folder: that tree's scripts.
+  candidates.push_back(fs::path(COFLUME_SOURCE_SCRIPTS_DIR) / "plot_controller.py");
   for (const auto& c : candidates) if (fs::exists(c)) return c;
   return {};
 }
@@ -180,7 +184,7 @@ void register_controller_command(CLI::App& app) {
   sub->add_option("--kh-count", o->kh_count, "kh values measured (default 8)");
   sub->add_option("--modes-per-depth", o->modes_per_depth, "surrogate kappa_max d (default 100; >= 80 for a gauge at the paddle)");
   sub->add_flag("--skip-surrogate", o->skip_surrogate, "analytic curves only");
-  sub->add_option("--plot-script", o->plot_script, "path of plot_controller.py (default: found from the working directory or the executable)");
+  sub->add_option("--plot-script", o->plot_script, "path of plot_controller.py (default: ./scripts, beside the executable, the installed share/coflume/scripts, then the source tree's scripts)");
   sub->callback([o]() { run_controller(*o); });
 }
 
