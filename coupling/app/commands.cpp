@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <vector>
+
 namespace coflume::app {
 
 namespace {
@@ -10,6 +12,23 @@ int g_exit_code = 0;
 
 void set_exit_code(int code) { g_exit_code = code; }
 int exit_code() { return g_exit_code; }
+
+std::filesystem::path find_script(const std::string& file_name, const std::string& given) {
+  namespace fs = std::filesystem;
+  if (!given.empty()) return given;
+  std::vector<fs::path> candidates{fs::current_path() / "scripts" / file_name};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / "scripts" / file_name);
+    candidates.push_back(exe.parent_path().parent_path() / "scripts" / file_name);
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "coflume" / "scripts" / file_name);
+  }
+  candidates.push_back(fs::path(COFLUME_SOURCE_SCRIPTS_DIR) / file_name);
+  for (const auto& c : candidates)
+    if (fs::exists(c)) return c;
+  return {};
+}
 
 void add_max_memory_option(CLI::App& cmd, double& bytes) {
   cmd.add_option("--max-memory", bytes,

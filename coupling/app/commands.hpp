@@ -4,6 +4,9 @@
 // A subcommand's callback runs the command and sets the process exit code (set_exit_code); it
 // reports errors on stderr itself and never lets an exception escape.
 
+#include <filesystem>
+#include <string>
+
 namespace CLI { class App; }
 
 namespace coflume::app {
@@ -22,6 +25,11 @@ void register_replay_command(CLI::App& app);
 // `--max-memory SIZE` (e.g. 4GB, 512MiB; kB = 1000 B, KiB = 1024 B) into `bytes` (0 when not given:
 // the machine's available memory), for the commands that check a scene's memory estimate.
 void add_max_memory_option(CLI::App& cmd, double& bytes);
+
+// A script of scripts/ (e.g. plot_controller.py): `given` when not empty, else the first that exists
+// of ./scripts, beside the executable, PREFIX/scripts, the installed PREFIX/share/coflume/scripts
+// and the scripts of the source tree flume was built from; empty when none does.
+std::filesystem::path find_script(const std::string& file_name, const std::string& given);
 
 void set_exit_code(int code);
 int exit_code();

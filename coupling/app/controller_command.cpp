@@ -59,24 +59,6 @@ std::vector<double> parse_list(const std::string& text, const char* option) {
   return v;
 }
 
-std::filesystem::path find_plot_script(const std::string& given) {
-  namespace fs = std::filesystem;
-  if (!given.empty()) return given;
-  std::vector<fs::path> candidates{fs::current_path() / "scripts" / "plot_controller.py"};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path() / "scripts" / "plot_controller.py");
-    candidates.push_back(exe.parent_path().parent_path() / "scripts" / "plot_controller.py");
-    // Installed: PREFIX/bin/flume beside PREFIX/share/coflume/scripts (cmake --install).
-    candidates.push_back(exe.parent_path().parent_path() / "share" / "coflume" / "scripts" / "plot_controller.py");
-  }
-  // Built from a source tree, in any build folder: that tree's scripts.
-  candidates.push_back(fs::path(COFLUME_SOURCE_SCRIPTS_DIR) / "plot_controller.py");
-  for (const auto& c : candidates) if (fs::exists(c)) return c;
-  return {};
-}
-
 void run_controller(ControllerOptions o) {
   try {
     auto& cfg = o.config;
@@ -130,7 +112,7 @@ void run_controller(ControllerOptions o) {
     }
     me.close();
 
-    const auto script = find_plot_script(o.plot_script);
+    const auto script = find_script("plot_controller.py", o.plot_script);
     if (script.empty()) {
       std::cerr << "flume controller: CSVs written to " << o.out_dir
                 << " but scripts/plot_controller.py was not found (give --plot-script PATH); no PNG\n";

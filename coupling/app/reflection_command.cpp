@@ -1,11 +1,16 @@
-// `flume reflection RUN_DIR`: incident and reflected first-harmonic amplitudes from a run's wave
-// gauges (two gauges: Goda & Suzuki; three or more: least squares, Mansard & Funke), written to
-// RUN_DIR/reflection.json and printed.
+// `flume reflection RUN_DIR --period-s T`: incident and reflected first-harmonic amplitudes from a
+// run's wave gauges (two gauges: Goda & Suzuki; three or more: least squares, Mansard & Funke),
+// written to RUN_DIR/reflection.json and printed.
+// `flume reflection RUN_DIR --spectral`: the same separation per frequency over segments of the
+// records (wavemaker/analysis/spectral_separation.hpp), for irregular seas: RUN_DIR/
+// reflection_spectrum.csv (f_hz, S_incident_m2_per_hz, S_reflected_m2_per_hz, R, singular), the bulk
+// figures in reflection.json and reflection_spectrum.png (scripts/plot_reflection_spectrum.py).
 #include "coupling/app/commands.hpp"
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/atomic_file.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
+#include "wavemaker/analysis/spectral_separation.hpp"
 #include "wavemaker/analysis/wave_separation.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
 
@@ -13,7 +18,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -29,7 +36,37 @@ struct ReflectionArgs {
   double depth_m = 0.0;
   std::vector<std::string> gauges;
   double from_s = 0.0, to_s = 0.0;
+  bool spectral = false;
+  double segment_s = 0.0;
+  std::vector<double> band_hz;
+  std::string plot_script;
 };
+
+// The run's gauges the analysis uses (--gauges, or every surface_elevation probe), with positions.
+struct Gauges {
+  std::vector<std::string> names;
+  std::vector<double> x_m;
+};
+
+Gauges gauges_of(const scene::Scene& s, const std::vector<std::string>& asked) {
+  Gauges g;
+  g.names = asked;
+  if (g.names.empty())
+    for (const auto& p : s.probes)
+      if (p.kind == "surface_elevation") g.names.push_back(p.name);
+  if (g.names.size() < 2)
+    throw std::invalid_argument("need at least two surface_elevation gauges (the scene has " +
+                                std::to_string(g.names.size()) + "); name them with --gauges");
+  for (const auto& n : g.names) {
+    const auto it = std::find_if(s.probes.begin(), s.probes.end(), [&](const auto& p) {
+      return p.name == n && p.kind == "surface_elevation";
+    });
+    if (it == s.probes.end())
+      throw std::invalid_argument("'" + n + "' is not a surface_elevation probe of the run's scene");
+    g.x_m.push_back(it->x_m);
+  }
+  return g;
+}
 
 nlohmann::json analyse(const ReflectionArgs& a) {
   namespace fs = std::filesystem;
@@ -40,28 +77,19 @@ nlohmann::json analyse(const ReflectionArgs& a) {
   const double omega = 2.0 * std::numbers::pi / a.period_s;
   const double k = wavemaker::wave_number_per_m(omega, depth_m, s.physics.gravity_m_s2);
 
-  std::vector<std::string> names = a.gauges;
-  if (names.empty())
-    for (const auto& p : s.probes)
-      if (p.kind == "surface_elevation") names.push_back(p.name);
-  if (names.size() < 2)
-    throw std::invalid_argument("need at least two surface_elevation gauges (the scene has " +
-                                std::to_string(names.size()) + "); name them with --gauges");
+  const Gauges g = gauges_of(s, a.gauges);
+  const std::vector<std::string>& names = g.names;
   const double to_s = a.to_s > 0.0 ? a.to_s : series.t_s.back();
   std::vector<double> xs;
   std::vector<wavemaker::Complex> zs;
   nlohmann::json gauges = nlohmann::json::array();
-  for (const auto& n : names) {
-    const auto it = std::find_if(s.probes.begin(), s.probes.end(), [&](const auto& p) {
-      return p.name == n && p.kind == "surface_elevation";
-    });
-    if (it == s.probes.end())
-      throw std::invalid_argument("'" + n + "' is not a surface_elevation probe of the run's scene");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
     const std::vector<double>& eta = series.column(n + "_m");
     const wavemaker::Complex z = wavemaker::harmonic_amplitude(series.t_s, eta, omega, a.from_s, to_s);
-    xs.push_back(it->x_m);
+    xs.push_back(g.x_m[i]);
     zs.push_back(z);
-    gauges.push_back({{"name", n}, {"x_m", it->x_m}, {"first_harmonic_amplitude_m", std::abs(z)}});
+    gauges.push_back({{"name", n}, {"x_m", g.x_m[i]}, {"first_harmonic_amplitude_m", std::abs(z)}});
   }
   const wavemaker::SeparatedWaves w =
       xs.size() == 2 ? wavemaker::goda_suzuki(xs[0], zs[0], xs[1], zs[1], k)
@@ -79,6 +107,63 @@ nlohmann::json analyse(const ReflectionArgs& a) {
           {"rms_residual_m", w.rms_residual_m}};
 }
 
+nlohmann::json waves_json(const wavemaker::SpectralWaves& w) {
+  return {{"hm0_m", w.hm0_m}, {"tp_s", w.tp_s}, {"tm01_s", w.tm01_s}};
+}
+
+// --spectral: the records resampled onto the median step of the window's samples, separated per
+// frequency; the spectrum goes to reflection_spectrum.csv, the bulk figures into the JSON.
+nlohmann::json analyse_spectral(const ReflectionArgs& a) {
+  namespace fs = std::filesystem;
+  const fs::path dir = a.run_dir;
+  const scene::Scene s = scene::load_scene((dir / "scene.yaml").string());
+  const io::TimeSeries series = io::read_csv_time_series(dir / "probes.csv");
+  const Gauges g = gauges_of(s, a.gauges);
+  const std::vector<double>& t = series.t_s;
+  const double from_s = std::max(a.from_s, t.front());
+  const double to_s = a.to_s > 0.0 ? std::min(a.to_s, t.back()) : t.back();
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > from_s && t[i] <= to_s) steps.push_back(t[i] - t[i - 1]);
+  if (steps.size() < 64) throw std::invalid_argument("the window holds fewer than 64 samples");
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double dt = steps[steps.size() / 2];
+  const auto count = static_cast<std::size_t>(std::floor((to_s - from_s) / dt + 1e-9)) + 1;
+  std::vector<std::vector<double>> eta;
+  for (const auto& n : g.names) eta.push_back(wavemaker::resample_uniform(t, series.column(n + "_m"), from_s, dt, count));
+  wavemaker::SpectralSeparationOptions o;
+  o.depth_m = a.depth_m > 0.0 ? a.depth_m : s.physics.eos.depth_ref_m;
+  o.gravity_m_s2 = s.physics.gravity_m_s2;
+  o.segment_s = a.segment_s;
+  if (a.band_hz.size() == 2) o.band_lo_hz = a.band_hz[0], o.band_hi_hz = a.band_hz[1];
+  const wavemaker::SpectralSeparation r = wavemaker::separate_spectra(g.x_m, eta, dt, o);
+
+  std::string csv = "f_hz,S_incident_m2_per_hz,S_reflected_m2_per_hz,R,singular\n";
+  for (const auto& b : r.bins)
+    csv += fmt::format("{},{},{},{},{}\n", b.f_hz, b.s_incident_m2_per_hz, b.s_reflected_m2_per_hz, b.reflection,
+                       b.singular ? 1 : 0);
+  run::write_file_atomically(dir / "reflection_spectrum.csv", csv);
+  nlohmann::json gauges = nlohmann::json::array();
+  for (std::size_t i = 0; i < g.names.size(); ++i) gauges.push_back({{"name", g.names[i]}, {"x_m", g.x_m[i]}});
+  return {{"method", g.names.size() == 2 ? "goda_suzuki_per_frequency" : "least_squares_mansard_funke_per_frequency"},
+          {"depth_m", o.depth_m},
+          {"window_s", {from_s, from_s + static_cast<double>(count - 1) * dt}},
+          {"resampled_step_s", dt},
+          {"segment_samples", r.segment_samples},
+          {"segment_s", static_cast<double>(r.segment_samples) * dt},
+          {"segments", r.segments},
+          {"overlap", 0.5},
+          {"taper", "hann"},
+          {"frequency_resolution_hz", r.df_hz},
+          {"band_hz", {r.band_lo_hz, r.band_hi_hz}},
+          {"singular_bins_in_band", r.singular_bins_in_band},
+          {"gauges", gauges},
+          {"incident", waves_json(r.incident)},
+          {"reflected", waves_json(r.reflected)},
+          {"bulk_reflection_coefficient", r.bulk_reflection},
+          {"spectrum_csv", "reflection_spectrum.csv"}};
+}
+
 }  // namespace
 
 void register_reflection_command(CLI::App& app) {
@@ -86,18 +171,44 @@ void register_reflection_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "reflection", "Separate incident and reflected waves at a run's gauges (writes reflection.json)");
   cmd->add_option("run_dir", a->run_dir, "folder of a finished or running `flume run`")->required();
-  cmd->add_option("--period-s", a->period_s, "wave period T [s]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--period-s", a->period_s, "wave period T [s] (regular waves; not with --spectral)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--spectral", a->spectral,
+                "irregular waves: incident and reflected spectra per frequency (reflection_spectrum.csv/.png)");
+  cmd->add_option("--segment-s", a->segment_s,
+                  "--spectral: segment length [s] (default: the largest power of two of samples within a quarter "
+                  "of the window); Hann taper, half overlap")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--band-hz", a->band_hz, "--spectral: LO,HI band of the bulk figures [Hz] (default: f_p/2 to 3 f_p)")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--plot-script", a->plot_script, "--spectral: path of plot_reflection_spectrum.py (default: found as flume controller finds its script)");
   cmd->add_option("--depth-m", a->depth_m, "still-water depth [m] (default: the scene's c0 depth)");
   cmd->add_option("--gauges", a->gauges, "surface_elevation probes to use (default: all)")->delimiter(',');
   cmd->add_option("--from-s", a->from_s, "start of the analysis window [s]");
   cmd->add_option("--to-s", a->to_s, "end of the window [s] (default: end of the record)");
   cmd->callback([a] {
     try {
-      const nlohmann::json result = analyse(*a);
+      if (a->spectral == (a->period_s > 0.0))
+        throw std::invalid_argument("expected either --period-s T (regular waves) or --spectral (irregular)");
+      const nlohmann::json result = a->spectral ? analyse_spectral(*a) : analyse(*a);
       run::write_file_atomically(std::filesystem::path(a->run_dir) / "reflection.json",
                                  result.dump(2) + "\n");
       std::cout << result.dump(2) << "\n";
       set_exit_code(0);
+      if (!a->spectral) return;
+      const auto script = find_script("plot_reflection_spectrum.py", a->plot_script);
+      if (script.empty()) {
+        std::cerr << "flume reflection: scripts/plot_reflection_spectrum.py was not found (give --plot-script PATH); "
+                     "no PNG\n";
+        set_exit_code(3);
+        return;
+      }
+      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + a->run_dir + "'";
+      if (std::system(cmd.c_str()) != 0) {
+        std::cerr << "flume reflection: the plot script failed: " << cmd << "\n";
+        set_exit_code(3);
+      }
     } catch (const scene::SceneError& e) {
       std::cerr << "flume reflection: " << e.what() << "\n";
       set_exit_code(2);

@@ -9,10 +9,12 @@
 #include "wavemaker/linear_wave_theory.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -92,6 +94,69 @@ TEST_P(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOve
   std::printf("[semi-infinite %s] paddle one-period mean after 10 s: at most %.4f m = %.2f %% of S\n",
               GetParam(), worst, 100.0 * worst / stroke_m);
   EXPECT_LT(worst, 0.05 * stroke_m);
+}
+
+// The same flume in an irregular sea (JONSWAP, gamma 3.3, T_p = 1.3 s: k_p h = 1.01; H_m0 = 0.03 m,
+// 2,000 components), separated by `flume reflection --spectral` over the case's 1000 peak periods
+// (from 30 s on; 10 Hann segments of 213 s): the rigid wall of the lossless surrogate reflects every
+// frequency whole, so R(f) = 1. The bulk K_r, an energy-weighted mean over about 160 bins, must be
+// within 0.01 of 1. Per bin the ratio of two segment-averaged spectra scatters: the wall's echo
+// reaches the gauges 7-10 s after the incident wave, so within a segment the two records are not
+// the same signal (measured here: rms 0.018, largest 0.06); required rms <= 0.03 and every bin
+// within 0.1 where the incident density is at least 5 % of its peak. The incident H_m0 is the target
+// within the absorbing paddle's re-reflection (<= 5.4 % at k h ~ 1) and 3 % of estimate scatter.
+// The command also writes the spectrum CSV and the PNG.
+TEST(SemiInfiniteFlumeIrregular, SpectralSeparationFindsTheRigidWallsFullReflectionAtEveryFrequency) {
+  const std::string path = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear.yaml";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string irregular = std::regex_replace(text.str(), std::regex("end_time_s: 1300.0"), "end_time_s: 1300.0");
+  irregular = std::regex_replace(irregular, std::regex("generation: \\{[^}]*\\}"),
+                                 "generation: {signal: jonswap, significant_height_m: 0.03, peak_period_s: 1.3, "
+                                 "ramp_duration_s: 10.0, component_count: 2000}");
+  ASSERT_NE(irregular.find("jonswap"), std::string::npos);
+  const fs::path out = fs::temp_directory_path() / "coflume_semi_infinite_jonswap";
+  fs::remove_all(out);
+  const fs::path scene = fs::temp_directory_path() / "coflume_semi_infinite_jonswap.yaml";
+  std::ofstream(scene) << irregular;
+  run_scene(scene::load_scene(scene.string()), {.out_dir = out, .quiet = true});
+  const std::string flume = std::string(COFLUME_BINARY_DIR) + "/flume";
+  ASSERT_EQ(std::system((flume + " reflection " + out.string() + " --spectral --from-s 30 > /dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::exists(out / "reflection_spectrum.png"));
+  std::ifstream j(out / "reflection.json");
+  const nlohmann::json r = nlohmann::json::parse(j);
+  EXPECT_EQ(r.at("method").get<std::string>(), "least_squares_mansard_funke_per_frequency");
+  EXPECT_NEAR(r.at("bulk_reflection_coefficient").get<double>(), 1.0, 0.01);
+  EXPECT_NEAR(r.at("incident").at("hm0_m").get<double>(), 0.03, 0.03 * (0.054 + 0.03));
+  EXPECT_NEAR(r.at("incident").at("tp_s").get<double>(), 1.3, 0.15);
+  // reflection_spectrum.csv: f_hz, S_incident_m2_per_hz, S_reflected_m2_per_hz, R, singular.
+  std::vector<double> f, si, rr, singular;
+  std::ifstream csv(out / "reflection_spectrum.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "f_hz,S_incident_m2_per_hz,S_reflected_m2_per_hz,R,singular");
+  while (std::getline(csv, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(row, cell, ',')) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 5u) << line;
+    f.push_back(v[0]), si.push_back(v[1]), rr.push_back(v[3]), singular.push_back(v[4]);
+  }
+  double peak = 0.0;
+  for (std::size_t i = 0; i < si.size(); ++i)
+    if (singular[i] == 0.0) peak = std::max(peak, si[i]);
+  int checked = 0;
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < si.size(); ++i) {
+    if (singular[i] != 0.0 || si[i] < 0.05 * peak) continue;
+    ++checked;
+    sum2 += (rr[i] - 1.0) * (rr[i] - 1.0);
+    EXPECT_NEAR(rr[i], 1.0, 0.1) << "f = " << f[i] << " Hz";
+  }
+  ASSERT_GT(checked, 100);
+  EXPECT_LT(std::sqrt(sum2 / checked), 0.03);
 }
 
 }  // namespace
