@@ -532,6 +532,12 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
       if (!inside(d, w.points[k]))
         ctx.fail(geo["walls"][i]["points_m"][k], fmt::format("{}.points_m[{}]", path, k),
                  outside(w.points[k]));
+    for (std::size_t k = 0; k + 1 < w.points.size(); ++k)
+      if (w.points[k] == w.points[k + 1])
+        ctx.fail(geo["walls"][i]["points_m"][k + 1], fmt::format("{}.points_m[{}]", path, k + 1),
+                 fmt::format("expected a point other than the one before it (points {} and {} coincide: a "
+                             "segment of zero length)",
+                             k, k + 1));
     check_simple(w.points, false, geo["walls"][i]["points_m"], path + ".points_m", ctx);
   }
   for (std::size_t i = 0; i < s.geometry.fills.size(); ++i) {

@@ -53,9 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const coflume::scene::Scene s = coflume::scene::load_scene_text(text, kFileLabel);
     if (s.fluid != "sph") return 0;
-    const coflume::sph::ParticleEstimate e = coflume::sph::estimate_particles(s.geometry, s.d0_m, s.physics);
     coflume::scene::check_scene_fits(s, {coflume::sph::kBaseBytes + coflume::sph::kPeakBytesPerParticle * kParticleCap,
                                          "the fuzzer's particle cap"});
+    // Passed the check, so the geometry is one the estimate accepts.
+    const coflume::sph::ParticleEstimate e = coflume::sph::estimate_particles(s.geometry, s.d0_m, s.physics);
     check_built_state(s, e, coflume::scene::build_fluid_setup(s));
   } catch (const coflume::scene::SceneError& e) {
     if (e.file() != kFileLabel || e.expected().empty() || e.line() < 0)
