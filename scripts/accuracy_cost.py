@@ -63,7 +63,7 @@ DYNAMIC_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
 # domain. At H/d0 = 30 the first overtopping water, a film running down the crest's rear wall into
 # the tank, squeezed one particle to 1.251 rho0 at t = 5.83 s and stopped the run with the default
 # 1.25; resumed with 1.5, its splash in the tank threw 2 particles over the domain's top at 6.05 s
-# (docs/lnec_breakwater.md, session 7; 20 particles are 0.6 % of the experiment's overtopping at
+# (docs/lnec_breakwater.md, "Choices and their reasons"; 20 particles are 0.6 % of the experiment's overtopping at
 # H/d0 = 30). The monitors only check, so a run that stays inside narrower bounds is the same run.
 REPULSIVE_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
                        "walls": {**HARDENED_WALLS, "pressure_term": True},

@@ -13,7 +13,7 @@ namespace coflume::run {
 
 namespace {
 // Whole-step throughput of the predictor-corrector on one core at the seed resolution, as measured
-// by `./build/bench/sph_step_bench` (docs/performance_sph.md, 2026-12-13: 3.5-3.7 M per CPU-second
+// by `./build/bench/sph_step_bench` (docs/performance_sph.md; measured 3.5-3.7 M per CPU-second
 // with the AVX-512 lanes, 2.4 M with the AVX2 lanes). The estimate takes the figure of the lanes this
 // CPU runs (sph::fastest_lane_width) and assumes perfect scaling over threads; small scenes and the
 // optional passes (gradient correction) run slower.
