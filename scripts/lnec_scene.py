@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Writes the LNEC impermeable-breakwater scene (cases/lnec_breakwater) for a given resolution.
 
-Geometry from ../shared/reference/lnec_breakwater.md (Didier et al., the seed study, section 3):
-piston at x = 0, floor, 1:3 ramp from x = 3.62 m, 2:3 face through the pressure sensors P1/P2
+Geometry as tabulated in cases/lnec_breakwater/README.md (reconstructed from Didier et al., the seed
+study, section 3): piston at x = 0, floor, 1:3 ramp from x = 3.62 m, 2:3 face through the pressure sensors P1/P2
 (toe reconstructed at (4.141, 0.174)), crest, overtopping tank behind the crest. Reconstructed values
 (crest elevation and width, tank size, ramp of the paddle signal) are parameters with documented
 defaults, never constants elsewhere.

@@ -1,6 +1,6 @@
 #pragma once
 // Controller design checks shared by the tests and `flume controller`:
-//  - analytic |R| of a controller configuration (THEORY.md section 2 with the loop gain G H and,
+//  - analytic |R| of a controller configuration (docs/theory.md section 2 with the loop gain G H and,
 //    optionally, the coupling's hold factor for a communication step), and
 //  - the measured |R| of a narrow-band packet absorbed by the controller in the modal flume.
 // Packet experiment: the flume starts with a left-going Gaussian packet (carrier k0 from kh, envelope

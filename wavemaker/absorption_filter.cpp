@@ -11,7 +11,7 @@ namespace {
 
 constexpr int kMaxUserOrder = 6;
 
-// THEORY.md section 2: one-state causal fit of omega/(c0 + i c_e) over kh in [0.05, 2].
+// docs/theory.md section 2: one-state causal fit of omega/(c0 + i c_e) over kh in [0.05, 2].
 constexpr double kG1A1 = 1.06448;
 constexpr double kG1B1 = 0.80904;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Active-absorption filters (THEORY.md section 2): a causal, rational transfer function G from the
+// Active-absorption filters (docs/theory.md section 2): a causal, rational transfer function G from the
 // elevation error e = eta_target - eta_measured [m] to a paddle-velocity correction U_c [m/s],
 // realised as a small state-space system  q' = A q + B e,  U_c = C q + D e  for the ODE solver.
 // Every filter is written in the nondimensional Laplace variable s~ = s sqrt(h/g):
@@ -7,7 +7,7 @@
 // so one design serves every depth. Filters by name (known_absorption_filters()):
 //   none                no absorption (G = 0)
 //   shallow_water_gain  G = sqrt(g/h), the kh -> 0 limit (the seed's model, DualSPHysics)
-//   rational_fit        a causal fit of the ideal gain omega/(c0 + i c_e); order 1 is THEORY.md's G1
+//   rational_fit        a causal fit of the ideal gain omega/(c0 + i c_e); order 1 is docs/theory.md's G1
 //                       (1 + 0.80904 s~)/(1 + 1.06448 s~), order 2 our fit (docs/wavemaker.md)
 //   user_rational       the user's N and D coefficients (ascending powers of s~)
 // Optional gauge-distance compensation appends a first-order Pade delay of x_g / sqrt(g h): the
@@ -27,7 +27,7 @@ namespace coflume::wavemaker {
 struct AbsorptionConfig {
   // Name from known_absorption_filters(). Default "rational_fit".
   std::string filter = "rational_fit";
-  // rational_fit only: 1 (THEORY.md G1, fitted over kh 0.05..2) or 2 (our fit over kh 0.05..2).
+  // rational_fit only: 1 (docs/theory.md G1, fitted over kh 0.05..2) or 2 (our fit over kh 0.05..2).
   // Default 1; bounds {1, 2}.
   int rational_fit_order = 1;
   // user_rational only: N(s~) = n0 + n1 s~ + ..., D(s~) = d0 + d1 s~ + ... (dimensionless, ascending

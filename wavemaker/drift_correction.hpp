@@ -1,5 +1,5 @@
 #pragma once
-// Paddle drift correction (THEORY.md section 3). The correction acts on the absorption part of the
+// Paddle drift correction (docs/theory.md section 3). The correction acts on the absorption part of the
 // paddle motion, X_c = X - X_target, so the generated wave is not filtered:
 //   X_c' = U_c - r(X_c, Y) + v_return(t)
 //   pi_position_loop  r = 2 zeta omega_c X_c + omega_c^2 Y,  Y' = X_c   (drives the mean X_c to zero)
@@ -9,7 +9,7 @@
 //   none              r = 0
 // The linear methods turn the absorption gain G into G H(i omega) with
 //   H = s^2/(s^2 + 2 zeta omega_c s + omega_c^2) (PI) or s/(s + 1/tau_d) (leaky), s = i omega.
-// Fold (THEORY.md section 3, "fold it into the filter design"): with fold_period_s = T_f > 0 the
+// Fold (docs/theory.md section 3, "fold it into the filter design"): with fold_period_s = T_f > 0 the
 // absorption filter gets the gain 1/|H(i omega_f)| and an all-pass lag of arg H(i omega_f), so the loop
 // gain at omega_f = 2 pi / T_f is G(i omega_f) exactly and a faster corner costs no reflection there.
 
@@ -25,7 +25,7 @@ struct DriftConfig {
   // Name from known_drift_corrections(). Default "pi_position_loop".
   std::string method = "pi_position_loop";
   // pi_position_loop: corner period 2 pi / omega_c [s]. Default 100 s; bounds > 0. Keep
-  // omega_c <= omega_peak / 50 (THEORY.md section 3). Ignored when corner_frequency_rad_per_s is set.
+  // omega_c <= omega_peak / 50 (docs/theory.md section 3). Ignored when corner_frequency_rad_per_s is set.
   double corner_period_s = 100.0;
   // pi_position_loop: corner frequency omega_c [rad/s]; NaN (default) = use corner_period_s.
   double corner_frequency_rad_per_s = std::numeric_limits<double>::quiet_NaN();

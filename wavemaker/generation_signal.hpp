@@ -5,7 +5,7 @@
 //   none                  still water: paddle at rest, eta_target = 0 (absorption only)
 //   regular               X = r(t) (S/2) sin(omega t + phase), S = H / c0 (Biesel); raised-cosine ramp r
 //   regular_second_order  regular plus Madsen's (1971) sin(2 omega t) term; eta_target adds the Stokes
-//                         bound harmonic (THEORY.md section 1)
+//                         bound harmonic (docs/theory.md section 1)
 //   jonswap               sum of components with amplitudes from a JONSWAP spectrum and phases from a
 //                         fixed seed (reproducible on every platform)
 //   pierson_moskowitz     the same with peak enhancement 1

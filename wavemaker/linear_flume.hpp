@@ -1,5 +1,5 @@
 #pragma once
-// Linear modal closed flume (THEORY.md section 4; after Paprota 2023, Ocean Eng. 272:113919): a fluid
+// Linear modal closed flume (docs/theory.md section 4; after Paprota 2023, Ocean Eng. 272:113919): a fluid
 // stand-in with full dispersion and the evanescent near field, driven only by the paddle velocity U.
 // Piston at x = 0, wall at x = l, depth d, modes i = 1..I, kappa_i = i pi / l,
 // omega_i^2 = g kappa_i tanh(kappa_i d), beta_i = 2 tanh(kappa_i d)/(kappa_i l):

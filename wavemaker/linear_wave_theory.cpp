@@ -38,7 +38,7 @@ double fenton_mckee_wave_number_per_m(double omega, double depth, double gravity
 }
 
 double wave_number_per_m(double omega, double depth, double gravity) {
-  // Newton on F(y) = y tanh y - Omega^2 with y = kh (THEORY.md section 1), which is
+  // Newton on F(y) = y tanh y - Omega^2 with y = kh (docs/theory.md section 1), which is
   // f(k) = g k tanh(kh) - omega^2 scaled by h/g.
   const double k0 = fenton_mckee_wave_number_per_m(omega, depth, gravity);
   const double omega2 = omega * omega * depth / gravity;

@@ -1,6 +1,6 @@
 #pragma once
 // Linear (Airy) wave theory for a flume of constant depth, and the piston/flap wavemaker transfer
-// functions (Biesel 1951). Conventions (docs/wavemaker.md, ../shared/THEORY.md section 1): x runs from
+// functions (Biesel 1951). Conventions (docs/wavemaker.md, docs/theory.md "Conventions"): x runs from
 // the paddle into the flume, paddle displacement X > 0 into the water, omega = 2 pi / T, complex
 // amplitudes go with exp(+i omega t). Every function throws std::invalid_argument on a non-positive
 // depth, frequency or gravity, naming the parameter.
@@ -17,7 +17,7 @@ double fenton_mckee_wave_number_per_m(double omega_rad_per_s, double depth_m,
                                       double gravity_m_per_s2 = kStandardGravity_m_per_s2);
 
 // Dispersion omega^2 = g k tanh(kh) solved by Newton from the Fenton-McKee start
-// (THEORY.md section 1). Relative residual below 1e-14 for k0 h in 1e-4..40.
+// (docs/theory.md section 1). Relative residual below 1e-14 for k0 h in 1e-4..40.
 double wave_number_per_m(double omega_rad_per_s, double depth_m,
                          double gravity_m_per_s2 = kStandardGravity_m_per_s2);
 
@@ -44,7 +44,7 @@ double flap_height_to_stroke(double kh);
 // Piston evanescent coefficient c_n = 4 sin^2(k_n h)/(sin 2k_n h + 2 k_n h) for the root k_n h.
 double piston_evanescent_coefficient(double kn_h);
 
-// Near field of a piston (THEORY.md section 1): the coefficients and the evanescent sum
+// Near field of a piston (docs/theory.md section 1): the coefficients and the evanescent sum
 // E(x) = sum_n c_n exp(-k_n x); c_e = E(0). mode_count modes (the golden table uses 400).
 struct PistonNearField {
   std::vector<double> wave_numbers_per_m;  // k_1..k_N

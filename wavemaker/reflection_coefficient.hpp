@@ -1,5 +1,5 @@
 #pragma once
-// Re-reflection coefficient of an absorbing piston (THEORY.md section 2) and the sampled-data factor
+// Re-reflection coefficient of an absorbing piston (docs/theory.md section 2) and the sampled-data factor
 // of the explicit coupling, so analytic |R| can be compared with what a coupled run measures.
 
 #include <complex>

@@ -4,7 +4,7 @@
 // 23(1):47-88). For a first-order motion X1 = (S/2) sin(omega t) with S = H / c0 the paddle adds
 //   X2 = (H^2 / (32 h)) (3 cosh kh / sinh^3 kh - 2 / c0) sin(2 omega t),
 // whose linear free wave at 2 omega cancels the spurious free second harmonic that X1 radiates, so
-// the far field is the Stokes second-order wave alone (THEORY.md section 1). Checked against an
+// the far field is the Stokes second-order wave alone (docs/theory.md section 1). Checked against an
 // independent mass-flux paddle model in shallow water (tests/wavemaker/second_order_piston_test.cpp;
 // docs/wavemaker.md section 1 says what was checked against what).
 

@@ -12,7 +12,7 @@
 namespace coflume::wavemaker {
 
 // Linear transfer from paddle displacement to elevation at the gauge, Xh -> Xh T:
-// T = i c0 exp(-i k x_g) + E(x_g) (THEORY.md section 1 near field with exp(+i w t)).
+// T = i c0 exp(-i k x_g) + E(x_g) (docs/theory.md section 1 near field with exp(+i w t)).
 std::complex<double> paddle_to_gauge_transfer(double omega_rad_per_s, const GenerationSite& site,
                                               int evanescent_mode_count);
 

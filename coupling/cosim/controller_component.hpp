@@ -34,7 +34,7 @@ namespace coflume::cosim {
 
 // The configuration build/coflume_piston_controller.fmu is built with (its parameters' start values):
 // regular waves T = 1.6 s, H = 0.05 m in 0.5 m depth (kh about 1), 5 s ramp, gauge at the paddle,
-// absorption rational_fit order 1 (THEORY.md G1), drift pi_position_loop, CVODE.
+// absorption rational_fit order 1 (docs/theory.md G1), drift pi_position_loop, CVODE.
 wavemaker::PistonControllerConfig exported_controller_configuration();
 
 class ControllerComponent final : public Component {

@@ -17,7 +17,7 @@ constexpr ValueReference first_probe_reference = 20;
 ComponentDescription LinearFlumeComponent::make_description(const LinearFlumeComponentConfig& config,
                                                             std::string model_name) {
   ComponentDescription d{std::move(model_name),
-                         "modal linear flume surrogate (THEORY.md section 4)",
+                         "modal linear flume surrogate (docs/theory.md section 4)",
                          {{"paddle_x_m", paddle_x_reference, Causality::input, "m", 0.0, "paddle displacement"},
                           {"paddle_u_m_s", paddle_u_reference, Causality::input, "m/s", 0.0, "paddle velocity"},
                           {"eta_paddle_gauge_m", paddle_gauge_reference, Causality::output, "m", 0.0,

@@ -5,7 +5,7 @@
 //   eta_paddle_m  output  m   elevation at the paddle gauge, less its reading in still water at
 //                             t = 0 when `tare` (the gauge zeroed before the test, as a physical wave
 //                             gauge is: the SPH surface reads a few tenths of d0 low beside the paddle,
-//                             and an uncorrected bias integrates into paddle drift, THEORY.md section 3)
+//                             and an uncorrected bias integrates into paddle drift, docs/theory.md section 3)
 // A dry or flooded gauge (no surface found) is an error, never a NaN handed to the controller.
 
 #include "coupling/cosim/fluid_component.hpp"

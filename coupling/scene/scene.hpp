@@ -45,7 +45,7 @@ struct CouplingRequest {
   bool tare_paddle_gauge = true;    // zero the paddle gauge at t = 0 (SphFluidComponent)
 };
 
-// The modal linear flume surrogate as the fluid (THEORY.md section 4; wavemaker/linear_flume.hpp).
+// The modal linear flume surrogate as the fluid (docs/theory.md section 4; wavemaker/linear_flume.hpp).
 struct LinearFlumeRequest {
   double depth_m = 0.0;
   double length_m = 0.0;

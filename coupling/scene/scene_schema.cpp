@@ -308,7 +308,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
           .text("file_path", &wavemaker::GenerationConfig::file_path, std::nullopt,
                 "CSV of the paddle motion (header, then t_s,x_m rows)", {"from_file"});
   auto absorption =
-      Section<wavemaker::AbsorptionConfig>("absorption", "Active absorption: U = U_target - G (eta_m - eta_t) (THEORY.md section 2).")
+      Section<wavemaker::AbsorptionConfig>("absorption", "Active absorption: U = U_target - G (eta_m - eta_t) (docs/theory.md section 2).")
           .selector("filter", &wavemaker::AbsorptionConfig::filter,
                     to_strings(wavemaker::known_absorption_filters()), "rational_fit",
                     "none; shallow_water_gain: G = sqrt(g/h) (seed, DualSPHysics); rational_fit: "
@@ -333,7 +333,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                 "time constant of the estimate's low-pass (default mean_level_period_s / 2)",
                 {"shallow_water_gain", "rational_fit", "user_rational"});
   auto drift =
-      Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (THEORY.md section 3).")
+      Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (docs/theory.md section 3).")
           .selector("method", &wavemaker::DriftConfig::method,
                     to_strings(wavemaker::known_drift_corrections()), "pi_position_loop",
                     "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
@@ -350,7 +350,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                 kControllerTime, "duration of the return ramp", {"event_return"})
           .real("fold_period_s", &wavemaker::DriftConfig::fold_period_s, "s", 0.0, Bounds::non_negative(),
                 "design period at which the absorption filter undoes the loop's gain and phase lead "
-                "(THEORY.md section 3: fold it into the filter design), so a faster corner costs no "
+                "(docs/theory.md section 3: fold it into the filter design), so a faster corner costs no "
                 "reflection there; 0 = off",
                 {"pi_position_loop", "leaky_integrator"});
   auto limits =
@@ -396,7 +396,7 @@ Section<CouplingRequest> coupling_section() {
       .selector("communication_step", &CouplingRequest::communication_step, {"fluid_step", "fixed"},
                 "fluid_step", "fluid_step: one exchange per fluid step; fixed: every step_s")
       .real("step_s", &CouplingRequest::step_s, "s", std::nullopt, kClockStep,
-            "fixed communication step (keep below T/80, THEORY.md section 2)", {"fixed"})
+            "fixed communication step (keep below T/80, docs/theory.md section 2)", {"fixed"})
       .text("algorithm", &CouplingRequest::algorithm, "gauss_seidel",
             "gauss_seidel (controller first, then fluid) or jacobi")
       .integer("record_every_n_steps", &CouplingRequest::record_every_n_steps, 1,
@@ -415,7 +415,7 @@ Section<CouplingRequest> coupling_section() {
 Section<LinearFlumeRequest> linear_flume_section() {
   return Section<LinearFlumeRequest>("linear_flume",
                                      "The modal linear flume: piston at x = 0, a fully reflecting wall at x = length_m "
-                                     "(THEORY.md section 4). Its probes: surface_elevation at any x_m in the flume, and "
+                                     "(docs/theory.md section 4). Its probes: surface_elevation at any x_m in the flume, and "
                                      "one paddle_surface_elevation, the absorption gauge.")
       .real("depth_m", &LinearFlumeRequest::depth_m, "m", std::nullopt, Bounds::positive(),
             "still-water depth")
@@ -595,7 +595,7 @@ Section<SceneInput> make_scene_schema() {
             "simulated time")
       .selector("fluid", &SceneInput::fluid, {"sph", "linear"}, "sph",
                 "the fluid component: sph (the SPH solver) or linear (the modal linear flume "
-                "surrogate, THEORY.md section 4: controller designs in seconds)")
+                "surrogate, docs/theory.md section 4: controller designs in seconds)")
       .real("d0_m", &SceneInput::d0_m, "m", std::nullopt, Bounds::positive(),
             "initial particle spacing (resolution)", {"sph"})
       .real("still_water_level_m", &SceneInput::still_water_level_m, "m", std::nullopt,

@@ -1,6 +1,6 @@
 #pragma once
 // Free-surface elevation on a gauge that rides with the paddle, at x = rest_x + X(t) + offset (X the
-// current paddle displacement): the input of the absorbing controller (THEORY.md: the gauge on the
+// current paddle displacement): the input of the absorbing controller (docs/theory.md: the gauge on the
 // paddle face). eta = z_surface(x) - still_water_level [m], z_surface by free_surface_z_m. Keep the
 // offset above ~2h: closer, the paddle truncates the kernel support and eta reads low
 // (free_surface.hpp).

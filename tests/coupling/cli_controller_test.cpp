@@ -1,6 +1,6 @@
 // `flume controller` (coupling/app/controller_command.cpp) run as a program: the analytic CSV against
-// the re-reflection formula written out here (THEORY.md section 2) and against the golden table's
-// |R| of the shallow-water gain, the surrogate CSV against the packet oracle (THEORY.md section 6,
+// the re-reflection formula written out here (docs/theory.md section 2) and against the golden table's
+// |R| of the shallow-water gain, the surrogate CSV against the packet oracle (docs/theory.md section 6,
 // oracle 6), the PNG written; bad arguments give a message naming the option and a non-zero exit.
 #include "wavemaker/linear_wave_theory.hpp"
 
@@ -64,7 +64,7 @@ std::map<std::string, std::vector<double>> read_csv(const fs::path& p) {
 }
 
 // |R| for a velocity gain G at the paddle (gauge at x = 0): R = 1 - 2 (G c0/w)/(1 + (G/w)(c0 - i c_e))
-// (THEORY.md section 2), written here independently of wavemaker/reflection_coefficient.cpp.
+// (docs/theory.md section 2), written here independently of wavemaker/reflection_coefficient.cpp.
 double reflection_at_paddle(cd gain, double omega, double c0, double c_e) {
   return std::abs(1.0 - 2.0 * gain * c0 / omega / (1.0 + gain / omega * cd(c0, -c_e)));
 }
@@ -127,7 +127,7 @@ TEST(CliController, ShallowWaterGainCurvesMatchTheFormulaAndTheGoldenTable) {
 }
 
 TEST(CliController, SurrogatePacketReflectionMatchesThePrediction) {
-  // Two kh of the rational fit G1 in the modal flume at T/100; THEORY.md oracle 6: within 0.01.
+  // Two kh of the rational fit G1 in the modal flume at T/100; docs/theory.md oracle 6: within 0.01.
   const fs::path out = fresh_dir("g1");
   const auto r = run_flume("controller --depth-m 0.325 --drift none --kh-min 0.6 --kh-max 1.5 --kh-count 2 --out " +
                                out.string(),
@@ -142,7 +142,7 @@ TEST(CliController, SurrogatePacketReflectionMatchesThePrediction) {
     EXPECT_GT(m.at("R_measured")[i], 0.0);
     EXPECT_NEAR(m.at("step_s")[i], m.at("period_s")[i] / 100.0, 1e-9);
   }
-  // G1 = (1 + 0.80904 s~)/(1 + 1.06448 s~) (THEORY.md section 2) in the analytic CSV at kh = 1.
+  // G1 = (1 + 0.80904 s~)/(1 + 1.06448 s~) (docs/theory.md section 2) in the analytic CSV at kh = 1.
   const auto a = read_csv(out / "controller_analytic.csv");
   const double K = std::sqrt(kG / kDepth), tau = std::sqrt(kDepth / kG);
   for (std::size_t i = 0; i < a.at("kh").size(); ++i) {

@@ -1,5 +1,5 @@
 // `flume theory` (coupling/app/theory_command.cpp) run as a program: its JSON against the golden
-// linear-wave-theory table (tests/data/lwt_golden_h0.325.csv, THEORY.md section 6 oracles
+// linear-wave-theory table (tests/data/lwt_golden_h0.325.csv, docs/theory.md section 6 oracles
 // 1 and 2) and against formulas written out here; bad arguments give a message and a non-zero exit.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -72,7 +72,7 @@ TEST(CliTheory, JsonMatchesTheGoldenTableForEveryPeriod) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_DOUBLE_EQ(j["gravity_m_per_s2"].get<double>(), kG);  // the command's default is the table's
-    // THEORY.md section 6: dispersion and Biesel to 1e-10 relative (the JSON prints round-trip
+    // docs/theory.md section 6: dispersion and Biesel to 1e-10 relative (the JSON prints round-trip
     // doubles), c_e with 400 modes (the command's default) to 1e-6 absolute.
     EXPECT_NEAR(j["k_per_m"].get<double>() / row.k_per_m - 1.0, 0.0, 1e-10) << "T = " << row.period_s;
     EXPECT_NEAR(j["kh"].get<double>() / row.kh - 1.0, 0.0, 1e-10);
@@ -89,7 +89,7 @@ TEST(CliTheory, JsonMatchesTheGoldenTableForEveryPeriod) {
     // Group velocity c_g = (c/2)(1 + 2kh/sinh 2kh) written out here from the golden kh.
     const double cg = 0.5 * (omega / row.k_per_m) * (1.0 + 2.0 * row.kh / std::sinh(2.0 * row.kh));
     EXPECT_NEAR(j["group_velocity_m_per_s"].get<double>() / cg - 1.0, 0.0, 1e-9);
-    // Stokes second harmonic a2 = (k H^2/16) cosh kh (2 + cosh 2kh) / sinh^3 kh (THEORY.md section 1).
+    // Stokes second harmonic a2 = (k H^2/16) cosh kh (2 + cosh 2kh) / sinh^3 kh (docs/theory.md section 1).
     const double kh = row.kh, s = std::sinh(kh);
     const double a2 = row.k_per_m * height_m * height_m / 16.0 * std::cosh(kh) * (2.0 + std::cosh(2.0 * kh)) / (s * s * s);
     EXPECT_NEAR(j["stokes_second_harmonic_m"].get<double>() / a2 - 1.0, 0.0, 1e-9);

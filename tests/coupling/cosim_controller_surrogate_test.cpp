@@ -69,7 +69,7 @@ TEST(CosimControllerSurrogate, CoupledRunGeneratesTheBieselWaveHeight) {
     weight += dt;
   }
   const double amplitude_m = 2.0 * std::hypot(sum_cos, sum_sin) / weight;
-  // Tolerance 0.5 %: the surrogate's far field matches Biesel to 0.03 % (THEORY.md section 4); what is
+  // Tolerance 0.5 %: the surrogate's far field matches Biesel to 0.03 % (docs/theory.md section 4); what is
   // left is the trapezoidal hold of U per step (T/100: ~0.1 %) and the rectangle-rule fit.
   EXPECT_NEAR(amplitude_m, height_m / 2.0, 0.005 * height_m / 2.0) << "amplitude " << amplitude_m << " m";
   RecordProperty("far_field_amplitude_m", std::to_string(amplitude_m));

@@ -57,7 +57,7 @@ TEST_P(SemiInfiniteFlume, LinearSurrogateKeepsTheIncidentWaveAndThePaddleMeanOve
   // Linear flume, rigid wall: the reflected wave equals the incident one.
   EXPECT_NEAR(w.reflection_coefficient, 1.0, 1e-4);
   // Issue 4's acceptance: incident height within 10 % of the target H = 0.10 m. With the
-  // re-reflection |R| = 0.054 of the rational fit at kh = 1 (THEORY.md, with the T/100 hold) the
+  // re-reflection |R| = 0.054 of the rational fit at kh = 1 (docs/theory.md, with the T/100 hold) the
   // incident amplitude can lie anywhere in a_t / (1 +- |R|), i.e. within 5.7 %.
   EXPECT_NEAR(2.0 * w.incident_amplitude_m, 0.10, 0.10 * 0.10);
   EXPECT_NEAR(2.0 * w.incident_amplitude_m, 0.10, 0.10 * 0.057);

@@ -1,4 +1,4 @@
-// The drift loop folded into the absorption filter (THEORY.md section 3, "fold it into the filter
+// The drift loop folded into the absorption filter (docs/theory.md section 3, "fold it into the filter
 // design"; drift_correction.hpp): at the design frequency the folded loop gain equals the absorption
 // filter's own gain, so a corner ten times faster than omega/50 costs no reflection there; the
 // state-space realisation does in time what the formula says (packet in the modal flume, and the
@@ -52,7 +52,7 @@ TEST(DriftFold, PacketReflectionInTheModalFlumeMatchesTheFormula) {
   // Narrow-band packet at kh = 1 (carrier close to the design period 2 pi sqrt(h / (g tanh 1))):
   // measured |R| within 0.01 of the energy-weighted formula with the coupling hold (as oracle 6b),
   // and the folded fast loop's carrier |R| within 0.005 of the loop without any drift correction,
-  // while the same corner unfolded is THEORY.md's 11.8 %-class penalty.
+  // while the same corner unfolded is docs/theory.md's 11.8 %-class penalty.
   const double omega_kh1 = std::sqrt(g / h * std::tanh(1.0));
   const double t_kh1 = 2.0 * std::numbers::pi / omega_kh1;
   PistonControllerConfig folded = absorbing("shallow_water_gain", "pi_position_loop", 0.1, t_kh1);
@@ -74,7 +74,7 @@ TEST(DriftFold, PacketReflectionInTheModalFlumeMatchesTheFormula) {
                                  "), unfolded " + std::to_string(ru.measured) + ", none " + std::to_string(rb.measured));
 }
 
-// The controller alone, error held at -delta (THEORY.md feedback model (a)), shallow-water gain K,
+// The controller alone, error held at -delta (docs/theory.md feedback model (a)), shallow-water gain K,
 // PI at omega_c with the fold (gain a, all-pass delay T): U_c = a K q-filtered step, X_c' = U_c -
 // 2 zeta w_c X_c - w_c^2 Y, Y' = X_c. The all-pass (1 - sT/2)/(1 + sT/2) on a step e = -delta gives
 // -delta (1 - 2 exp(-2t/T)); integrated here with classical RK4 at dt = 1e-4 s, independent of the

@@ -1,4 +1,4 @@
-// Oracle 7: the drift formulas of THEORY.md section 3 to 1e-6 relative (feedback models named in each
+// Oracle 7: the drift formulas of docs/theory.md section 3 to 1e-6 relative (feedback models named in each
 // test), the PI loop's effect on |R|, and the mean paddle position over 1000 periods with a biased
 // gauge in the closed modal flume.
 #include "wavemaker/absorption_experiment.hpp"
@@ -48,7 +48,7 @@ TEST(DriftModelA, NoCorrectionLeakyAndPiMatchExactFormulas) {
   leaky.time_constant_s = 13.0;
   const double x_leaky = model_a_position(leaky, 60.0);
   EXPECT_NEAR(x_leaky / (-K * delta * 13.0 * (1.0 - std::exp(-60.0 / 13.0))), 1.0, 1e-6);
-  EXPECT_NEAR(x_leaky, -70.72e-3, 0.005e-3);  // THEORY.md: -70.72 mm at 60 s
+  EXPECT_NEAR(x_leaky, -70.72e-3, 0.005e-3);  // docs/theory.md: -70.72 mm at 60 s
   DriftConfig pi;
   pi.method = "pi_position_loop";
   pi.corner_period_s = 30.0;
@@ -86,7 +86,7 @@ TEST(DriftModelB, NoCorrectionLeakyAndPiMatchExactFormulas) {
   leaky.time_constant_s = 13.0;
   const double x_leaky = model_b_position(leaky, 60.0);
   EXPECT_NEAR(x_leaky / (-K * delta * 13.0 * (1.0 - std::exp(-60.0 / 26.0))), 1.0, 1e-6);
-  EXPECT_NEAR(x_leaky, -64.32e-3, 0.005e-3);  // THEORY.md: -64.32 mm
+  EXPECT_NEAR(x_leaky, -64.32e-3, 0.005e-3);  // docs/theory.md: -64.32 mm
   DriftConfig pi;
   pi.method = "pi_position_loop";
   pi.corner_period_s = 30.0;
@@ -98,7 +98,7 @@ TEST(DriftModelB, NoCorrectionLeakyAndPiMatchExactFormulas) {
 }
 
 TEST(DriftPiLoop, ReflectionPenaltyMatchesTheory) {
-  // THEORY.md section 3 (seed case, shallow-water gain, gauge at paddle, no coupling hold):
+  // docs/theory.md section 3 (seed case, shallow-water gain, gauge at paddle, no coupling hold):
   // zeta = 1/sqrt(2): 7.5 % at omega_c = omega/50, 11.8 % at omega/10; zeta = 1: 7.8 %, 14.1 %.
   const double omega = 2.0 * std::numbers::pi / 1.3;
   const double expected[2][2] = {{0.075, 0.118}, {0.078, 0.141}};
@@ -153,7 +153,7 @@ TEST(DriftClosedFlume, PiLoopKeepsMeanPositionBelowTenthOfStrokeOver1000Periods)
   // Without correction the mean levels off near -delta l / d = -62 mm (> 0.1 S): the test can fail.
   const double mean_none = mean_position_over_last_periods("none", 300);
   EXPECT_GT(std::abs(mean_none), 0.1 * stroke) << "mean " << mean_none;
-  // ... and it levels off at THEORY.md's closed-flume value -delta l / d (within 1 %).
+  // ... and it levels off at docs/theory.md's closed-flume value -delta l / d (within 1 %).
   EXPECT_NEAR(mean_none / (-delta * 20.0 / h), 1.0, 0.01);
   std::ostringstream text;
   text << std::scientific << "mean PI " << mean_pi << " m, mean none " << mean_none << " m, stroke " << stroke << " m";

@@ -1,4 +1,4 @@
-// Oracles 3-5 of THEORY.md section 6: the filter's frequency response as integrated by the real
+// Oracles 3-5 of docs/theory.md section 6: the filter's frequency response as integrated by the real
 // solver, passivity of the discretised filter up to Nyquist, causality and the step response.
 #include "wavemaker/absorption_filter.hpp"
 #include "wavemaker/ode_integrator.hpp"

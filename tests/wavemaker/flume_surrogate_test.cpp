@@ -1,4 +1,4 @@
-// The modal flume surrogate (THEORY.md section 4) and oracle 6: generation amplitude against Biesel,
+// The modal flume surrogate (docs/theory.md section 4) and oracle 6: generation amplitude against Biesel,
 // energy conservation, exact ZOH stepping, second-order generation without the spurious free wave.
 #include "wavemaker/linear_flume.hpp"
 #include "wavemaker/linear_wave_theory.hpp"

@@ -22,7 +22,7 @@ double target_mismatch(GenerationConfig gen, double gauge_m, double t_from, doub
   c.drift.method = "none";
   PistonController ctrl(c);
   const double l = 60.0;
-  // kappa_max d = 150 resolves the near field at the gauge (THEORY.md section 4).
+  // kappa_max d = 150 resolves the near field at the gauge (docs/theory.md section 4).
   LinearFlume flume({c.depth_m, l, static_cast<int>(150.0 / c.depth_m * l / std::numbers::pi), 9.81});
   const int gauge = flume.add_gauge(gauge_m, false);
   double x_prev = ctrl.paddle_position_m(), err2 = 0.0, ref2 = 0.0;

@@ -1,4 +1,4 @@
-// Oracles 1 and 2 of THEORY.md section 6: dispersion, Biesel and the evanescent sum against the golden
+// Oracles 1 and 2 of docs/theory.md section 6: dispersion, Biesel and the evanescent sum against the golden
 // table, residuals, and the shallow/deep limits.
 #include "wavemaker/linear_wave_theory.hpp"
 #include "wavemaker/reflection_coefficient.hpp"
@@ -20,7 +20,7 @@ TEST(LinearWaveTheory, DispersionMatchesGoldenTableTo1e10) {
   for (const auto& row : testing::read_golden_table()) {
     const double omega = 2.0 * kPi / row.period_s;
     const double k = wave_number_per_m(omega, row.depth_m, g);
-    // Golden values printed to 17 significant digits; THEORY.md oracle 1 asks 1e-10 relative.
+    // Golden values printed to 17 significant digits; docs/theory.md oracle 1 asks 1e-10 relative.
     EXPECT_NEAR(k / row.k_per_m - 1.0, 0.0, 1e-10) << "T = " << row.period_s;
     EXPECT_NEAR(k * row.depth_m / row.kh - 1.0, 0.0, 1e-10);
     EXPECT_NEAR(2.0 * kPi / k / row.wavelength_m - 1.0, 0.0, 1e-10);
@@ -28,7 +28,7 @@ TEST(LinearWaveTheory, DispersionMatchesGoldenTableTo1e10) {
 }
 
 TEST(LinearWaveTheory, DispersionResidualBelow1e13FromVeryShallowToDeep) {
-  // k0 h from 1e-4 to 40 (THEORY.md section 1), omega chosen from the deep-water k0 = omega^2/g.
+  // k0 h from 1e-4 to 40 (docs/theory.md section 1), omega chosen from the deep-water k0 = omega^2/g.
   const double h = 0.325;
   for (double k0h = 1e-4; k0h <= 40.0; k0h *= 1.37) {
     const double omega = std::sqrt(g * k0h / h);
@@ -42,7 +42,7 @@ TEST(LinearWaveTheory, FentonMcKeeStartIsWithinTwoPercent) {
   const double h = 0.325;
   for (double k0h = 1e-4; k0h <= 40.0; k0h *= 1.37) {
     const double omega = std::sqrt(g * k0h / h);
-    // THEORY.md: within 1.7 % of the exact k.
+    // docs/theory.md: within 1.7 % of the exact k.
     EXPECT_LT(std::abs(fenton_mckee_wave_number_per_m(omega, h, g) / wave_number_per_m(omega, h, g) - 1.0), 0.017);
   }
 }
@@ -93,7 +93,7 @@ TEST(LinearWaveTheory, EvanescentRootsLieInTheirIntervalsAndSolveTheRelation) {
 }
 
 TEST(LinearWaveTheory, SeedWorkedExample) {
-  // THEORY.md section 1 worked example, printed to 6-7 digits.
+  // docs/theory.md section 1 worked example, printed to 6-7 digits.
   const auto r = regular_wave_theory(1.3, 0.325, 0.14);
   EXPECT_NEAR(r.wave_number_per_m, 3.108953, 1e-6);
   EXPECT_NEAR(r.kh, 1.010410, 1e-6);
@@ -121,7 +121,7 @@ TEST(ReflectionCoefficient, ShallowWaterGainMatchesGoldenTable) {
 }
 
 TEST(ReflectionCoefficient, ShallowWaterGainGaugeDistanceSensitivity) {
-  // THEORY.md section 2: x_g = 0 / 0.02 / 0.05 / 0.10 m gives 6.8 / 8.3 / 11.4 / 17.9 % (seed case).
+  // docs/theory.md section 2: x_g = 0 / 0.02 / 0.05 / 0.10 m gives 6.8 / 8.3 / 11.4 / 17.9 % (seed case).
   const double h = 0.325, omega = 2.0 * kPi / 1.3;
   const double expected[] = {0.068, 0.083, 0.114, 0.179};
   const double distance[] = {0.0, 0.02, 0.05, 0.10};

@@ -26,7 +26,7 @@ void check_filter(const char* filter, double steps_per_period, double tolerance,
 }
 
 // kappa_max d = 100 at T/100 and 200 at T/400: the surrogate's near field at x = 0 converges slowly
-// with the mode count (THEORY.md section 4); 200/d brings its own error below 0.0015.
+// with the mode count (docs/theory.md section 4); 200/d brings its own error below 0.0015.
 TEST(PacketAbsorption, ShallowWaterGainAtT100) { check_filter("shallow_water_gain", 100.0, 0.01, 100.0); }
 TEST(PacketAbsorption, ShallowWaterGainAtT400) { check_filter("shallow_water_gain", 400.0, 0.005, 200.0); }
 TEST(PacketAbsorption, RationalFitAtT100) { check_filter("rational_fit", 100.0, 0.01, 100.0); }
@@ -45,7 +45,7 @@ TEST(PacketAbsorption, PiDriftLoopAndGaugeDistanceAreInTheFormula) {
   c.drift.corner_frequency_rad_per_s = omega / 10.0;
   const auto r = run_packet_absorption(c, e);
   EXPECT_NEAR(r.measured, r.predicted, 0.01);
-  EXPECT_GT(r.predicted, 0.12);  // the strong loop really changes |R| (THEORY: 11.8 % at x_g = 0)
+  EXPECT_GT(r.predicted, 0.12);  // the strong loop really changes |R| (docs/theory.md section 3: 11.8 % at x_g = 0)
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Incident/reflected separation against synthetic records with known waves (exact oracle) and
-// against the closed-form Goda & Suzuki formula of THEORY.md section 5 (independent oracle).
+// against the closed-form Goda & Suzuki formula of docs/theory.md section 5 (independent oracle).
 #include "wavemaker/analysis/wave_separation.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace coflume::wavemaker {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Seed case: T = 1.3 s, h = 0.325 m -> k = 3.108953 1/m (THEORY.md worked example).
+// Seed case: T = 1.3 s, h = 0.325 m -> k = 3.108953 1/m (docs/theory.md worked example).
 constexpr double kOmega = 2.0 * kPi / 1.3;
 constexpr double kK = 3.1089528910899378;
 
@@ -67,7 +67,7 @@ TEST(WaveSeparation, TwoGaugesRecoverKnownIncidentAndReflectedWaves) {
 }
 
 TEST(WaveSeparation, TwoGaugeSolveEqualsTheClosedFormGodaSuzukiFormula) {
-  // THEORY.md section 5, with eta_j = A_j cos wt + B_j sin wt, gauge 2 farther from the paddle:
+  // docs/theory.md section 5, with eta_j = A_j cos wt + B_j sin wt, gauge 2 farther from the paddle:
   // a_I,R = sqrt[(A2 - A1 cos k dl -/+ B1 sin k dl)^2 + (B2 +/- A1 sin k dl - B1 cos k dl)^2] / (2|sin k dl|)
   const Complex ai = std::polar(0.05, 1.0), ar = std::polar(0.02, 2.5);
   const double x1 = 1.0, x2 = 1.45;

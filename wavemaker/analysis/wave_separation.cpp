@@ -88,7 +88,7 @@ SeparatedWaves goda_suzuki(double x1_m, Complex z1, double x2_m, Complex z2,
                            double wave_number_per_m) {
   const double wavelength_m = 2.0 * std::numbers::pi / wave_number_per_m;
   const double ratio = std::abs(x2_m - x1_m) / wavelength_m;
-  // THEORY.md section 5: valid for 0.05 < dl/L < 0.45 (singular at dl = n L / 2).
+  // docs/theory.md section 5: valid for 0.05 < dl/L < 0.45 (singular at dl = n L / 2).
   if (!(ratio > 0.05 && ratio < 0.45))
     throw std::invalid_argument("goda_suzuki: gauge spacing / wavelength = " + std::to_string(ratio) +
                                 ", outside the valid range (0.05, 0.45)");

@@ -1,7 +1,7 @@
 #pragma once
-// Separation of incident and reflected regular waves from gauge records (THEORY.md section 5).
+// Separation of incident and reflected regular waves from gauge records (docs/theory.md section 5).
 //
-// Convention (THEORY.md): complex amplitudes go with e^{+i omega t}, x runs from the paddle into the
+// Convention (docs/theory.md): complex amplitudes go with e^{+i omega t}, x runs from the paddle into the
 // flume. At a gauge at x the first harmonic is eta(x, t) = Re{Z(x) e^{i omega t}} with
 //   Z(x) = A_I e^{-i k x} + A_R e^{+i k x},
 // A_I the incident wave (travelling to +x) and A_R the reflected one (to -x), both at x = 0.
