@@ -300,9 +300,10 @@ RunResult resume_run(const RunOptions& options) {
   if (!fs::is_directory(dir))
     throw CheckpointError(fmt::format("'{}' is not a run folder (no such folder)", dir.string()));
   const FolderLock lock(dir);  // one writer: a second resume of the same folder is refused here
+  const std::string manifest_before = read_text(dir / "manifest.json");
   json manifest;
   try {
-    manifest = json::parse(read_text(dir / "manifest.json"));
+    manifest = json::parse(manifest_before);
   } catch (const json::exception& e) {
     throw CheckpointError(fmt::format("'{}' is not a run's manifest: {}", (dir / "manifest.json").string(), e.what()));
   }
@@ -342,7 +343,6 @@ RunResult resume_run(const RunOptions& options) {
   if (!monitors.empty()) entry["monitors"] = monitors;
   manifest["resumed"].push_back(entry);
   // A resume that fails to start leaves the manifest as it found it (the checkpoint is untouched).
-  const std::string manifest_before = read_text(dir / "manifest.json");
   std::optional<CoupledRun> run;
   try {
     run.emplace(scene, options, std::move(fluid), std::move(manifest), &checkpoint);

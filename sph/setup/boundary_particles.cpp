@@ -16,11 +16,11 @@ constexpr double doubled_back_tolerance = 1.0e-9;
 
 bool is_closed(const WallPolyline& wall) { return wall.points.size() > 2 && wall.points.front() == wall.points.back(); }
 
-int intervals_for(double length_m, double spacing_m) {
-  return std::max(1, static_cast<int>(std::lround(length_m / spacing_m)));
-}
-// The same count in double, for the estimates (no int to overflow).
+// The intervals of a segment: its length over the spacing, rounded half away from zero, at least one.
+// In double for the estimates (no int to overflow); the builder takes it as an int once the estimate
+// has bounded the particle count.
 double intervals_counted(double length_m, double spacing_m) { return std::max(1.0, std::round(length_m / spacing_m)); }
+int intervals_for(double length_m, double spacing_m) { return static_cast<int>(intervals_counted(length_m, spacing_m)); }
 
 // Unit normal at every vertex of the polyline (averaged at interior vertices and at the join of a
 // closed polyline) and the mitre factor 1 / (n_vertex . n_segment) that keeps offset layers parallel.
