@@ -41,7 +41,7 @@ long long directed_pairs(const Fluid& fluid) {
   const ParticleView v = fluid.particles();
   const double support = 2.0 * fluid.smoothing_length_m();
   const std::string& walls = fluid.setup().physics.walls.name;
-  const bool dynamic = walls == "dynamic_boundary" || walls == "adami_walls";   // boundary in the sums
+  const bool dynamic = walls == "dynamic_boundary" || walls == "adami_walls" || walls == "mdbc_walls";   // boundary in the sums
   long long pairs = 0;
   for (std::size_t i = 0; i < v.size; ++i) {
     if (v.role[i] != ParticleRole::fluid) continue;

@@ -132,7 +132,9 @@ BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_correc
          "repulsive_corrected_cubic": merge_physics(REPULSIVE_CORRECTED, SWEEP_OPTIONS["opt_cubic"]),
          # The wall boundary of Adami et al. (2012, free slip) in place of the repulsive walls, with
          # the same kernel, corrections and monitors (the wall-boundary issue's LNEC acceptance).
-         "adami_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "adami_walls"}}}
+         "adami_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "adami_walls"}},
+         # The modified dynamic boundary (mDBC, English et al. 2022, free slip) on the same layers.
+         "mdbc_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "mdbc_walls"}}}
 
 
 def options_for(base_name):

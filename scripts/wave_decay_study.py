@@ -77,6 +77,7 @@ VARIANTS = [
     ("best15", "best at H/d0 = 15"),
     ("dynamic", "dynamic boundary particles (3 layers)"),
     ("adami", "Adami walls, free slip (3 layers)"),
+    ("mdbc", "mDBC walls, free slip (3 layers)"),
     ("laminar", "laminar viscosity nu = 1e-6 m^2/s (no artificial)"),
     ("c0x20", "c0 = 20 sqrt(gh)"),
     ("h20cfl04", "base at H/d0 = 20, CFL 0.4"),

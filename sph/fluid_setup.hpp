@@ -28,6 +28,10 @@ struct SeedParticle {
   // Boundaries only: the length of wall line this particle stands for, half of each segment it
   // joins (the repulsive walls' pressure term integrates along the wall with it); 0 = the spacing.
   double wall_length_m = 0.0;
+  // Boundaries only: how far behind the wall line the particle lies along its normal (at a vertex,
+  // along the mitred normal); its mirror image in the fluid, the ghost node of mdbc_walls
+  // (sph/physics/mdbc_walls.hpp), is at position + 2 wall_depth_m normal.
+  double wall_depth_m = 0.0;
 };
 
 // Axis-aligned computational domain; a particle leaving it is lost (counted by the diagnostics).
@@ -78,13 +82,14 @@ struct TimeIntegration {
 
 struct WallModel {
   // repulsive_walls (Monaghan & Kos 1999) | dynamic_boundary (Crespo et al. 2007) | adami_walls
-  // (Adami, Hu & Adams 2012, sph/physics/adami_walls.hpp)
+  // (Adami, Hu & Adams 2012, sph/physics/adami_walls.hpp) | mdbc_walls (English et al. 2022,
+  // sph/physics/mdbc_walls.hpp)
   std::string name = "repulsive_walls";
   double spacing_coef = 1.0;             // boundary particle spacing / d0
-  // layers of boundary particles (dynamic_boundary needs >= 2; adami_walls takes at least as many as
+  // layers of boundary particles (dynamic_boundary needs >= 2; adami_walls and mdbc_walls take at least as many as
   // fill the kernel support, sph/setup/boundary_particles.hpp boundary_layers)
   int layers = 1;
-  // adami_walls only: "free_slip" (only the normal velocity mirrored: no shear at the wall; the
+  // adami_walls and mdbc_walls only: "free_slip" (only the normal velocity mirrored: no shear at the wall; the
   // default, since the boundary layer of a real wall is far thinner than d0) or "no_slip" (the whole
   // velocity mirrored: the viscous term holds the fluid at the wall's velocity; with artificial
   // viscosity that is a wall friction of nu = alpha h c0 / 8, far above water's).

@@ -1,6 +1,6 @@
 #include "coupling/cosim/sph_fluid_component.hpp"
 
-#include "sph/physics/adami_walls.hpp"
+#include "sph/physics/mdbc_walls.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -22,7 +22,7 @@ sph::ProbeContext probe_context(const sph::Fluid& fluid, double paddle_rest_x_m)
       fluid.time_s(),
       fluid.paddle(),
       paddle_rest_x_m,
-      fluid.setup().physics.walls.name == sph::AdamiWalls::kName,
+      sph::lays_wall_layers(fluid.setup().physics.walls.name),
       fluid.setup().physics.gravity_m_s2};
 }
 

@@ -165,18 +165,19 @@ Section<sph::PhysicsConfig> physics_section() {
           .selector("name", &sph::WallModel::name, to_strings(sph::known_wall_models()), seed_choice(sph::known_wall_models()),
                     "repulsive_walls: Monaghan & Kos 1999 (seed); dynamic_boundary: Crespo et al. 2007; "
                     "adami_walls: Adami, Hu & Adams 2012, boundary particles take the fluid's extrapolated "
-                    "pressure and mirrored velocity (docs/physics.md)")
+                    "pressure and mirrored velocity; mdbc_walls: English et al. 2022 (mDBC), the same layers take the "
+                    "density interpolated to first order at their mirror image in the fluid (docs/physics.md)")
           .real("spacing_coef", &sph::WallModel::spacing_coef, "", 1.0, Bounds::closed(0.25, 2.0),
                 "boundary particle spacing / d0")
           .integer("layers", &sph::WallModel::layers, 1, Bounds::closed(1, 6),
-                   "layers of boundary particles; adami_walls lays at least as many as fill the kernel "
+                   "layers of boundary particles; adami_walls and mdbc_walls lay at least as many as fill the kernel "
                    "support (3 for h_coef 0.92, 4 for 1.3), the first d0/2 behind the wall line")
           .text("slip", &sph::WallModel::slip, "free_slip",
                 "free_slip: only the normal velocity mirrored at the wall, no shear (a real wall's boundary "
                 "layer is far thinner than d0); no_slip: the whole velocity mirrored, the viscous term holds "
                 "the fluid at the wall's velocity (with artificial viscosity a wall friction of "
                 "nu = alpha h c0 / 8)",
-                {"adami_walls"})
+                {"adami_walls", "mdbc_walls"})
           .text("strength", &sph::WallModel::strength, "hardened",
                 "seed: the eps terms of Monaghan & Kos / SPHysics; hardened: a surface floor that holds a "
                 "lone particle against gravity and an approach term scaled by c_ref, capped at 3 "

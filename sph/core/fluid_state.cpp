@@ -63,7 +63,7 @@ FluidState::FluidState(FluidSetup s)
                                 setup.physics.eos.c0_coef *
                                     std::sqrt(setup.physics.gravity_m_s2 *
                                               setup.physics.eos.depth_ref_m)),
-            std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt},
+            std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt},
       integrator(make_time_integrator(setup.physics.time.name)),
       time_step{setup.physics.time.cfl} {
   const PhysicsConfig& phys = setup.physics;
@@ -77,7 +77,7 @@ FluidState::FluidState(FluidSetup s)
   model.lanes = fastest_lane_width();
   model.viscosity = make_viscosity(phys.viscosity, h, d0_m, c0);
   const bool dynamic = phys.walls.name == DynamicBoundary::kName;
-  const bool adami = phys.walls.name == AdamiWalls::kName;
+  const bool adami = lays_wall_layers(phys.walls.name);   // adami_walls or mdbc_walls
   if (dynamic) {
     model.dynamic_boundary = DynamicBoundary{rho0};
   } else if (adami) {
@@ -85,6 +85,7 @@ FluidState::FluidState(FluidSetup s)
                                    model.eos.gamma, phys.gravity_m_s2};
     model.adami_walls->guard_range_m = AdamiWalls::kGuardRangeInD0 * d0_m;
     model.adami_walls->guard_energy_m2_s2 = AdamiWalls::kGuardEnergyInC0Squared * c0 * c0;
+    if (phys.walls.name == MdbcWalls::kName) model.mdbc_walls = MdbcWalls::from_setup(setup);
   } else {
     const double depth = setup.still_water_level_m - setup.domain.z_min_m;
     // The wall's amplitude is that of c0 = 10 sqrt(g depth_ref) whatever c0 (repulsive_walls.hpp).

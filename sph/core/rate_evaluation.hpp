@@ -9,6 +9,7 @@
 #include "sph/physics/delta_sph.hpp"
 #include "sph/physics/adami_walls.hpp"
 #include "sph/physics/dynamic_boundary.hpp"
+#include "sph/physics/mdbc_walls.hpp"
 #include "sph/physics/kernel.hpp"
 #include "sph/physics/repulsive_walls.hpp"
 #include "sph/physics/tait_equation_of_state.hpp"
@@ -40,7 +41,8 @@ struct RateModel {
   TaitEquationOfState eos;
   std::optional<RepulsiveWalls> repulsive_walls;     // exactly one of the three wall models
   std::optional<DynamicBoundary> dynamic_boundary;
-  std::optional<AdamiWalls> adami_walls;
+  std::optional<AdamiWalls> adami_walls;            // also the layered walls of mdbc_walls
+  std::optional<MdbcWalls> mdbc_walls;              // with adami_walls: the boundary state by mDBC
   std::optional<DeltaSph> delta_sph;
   std::optional<Xsph> xsph;
   bool gradient_correction = false;                  // sph/core/gradient_correction.hpp

@@ -7,6 +7,7 @@
 // rate_evaluation.cpp include this header.
 
 #include "sph/core/adami_wall_pass.hpp"
+#include "sph/core/mdbc_wall_pass.hpp"
 #include "sph/core/band_cursor.hpp"
 #include "sph/core/block_sums.hpp"
 #include "sph/core/gradient_correction.hpp"
@@ -60,7 +61,7 @@ struct PassContext {
   double support, support2;
   bool boundary_in_sums;      // the boundary particles take part in the sums (RateModel::boundary_in_sums)
   bool boundary_continuity;   // and gather a continuity sum of their own (dynamic boundaries)
-  bool boundary_in_delta;     // and take part in delta-SPH's diffusion (Adami walls)
+  bool boundary_in_delta;     // and take part in delta-SPH's diffusion (Adami walls, mDBC)
 
   PassContext(const RateModel& model, const K& k, const NeighbourLists& lists, ParticleStore& p)
       : m(model), kernel(k), f(pair_fields(p)), ps(p), fs(lists.fluid->start.data()),
@@ -304,7 +305,9 @@ TimeStepLimits evaluate_after_equation_of_state(const RateModel& model, const K&
                                                 const NeighbourLists& lists, ParticleStore& ps) {
   const bool sps = std::holds_alternative<SpsViscosity>(model.viscosity);
   const bool delta = model.delta_sph.has_value();
-  if (model.adami_walls) adami_wall_pass(model, kernel, lists, ps);   // the boundary's state first
+  // The boundary's state first.
+  if (model.mdbc_walls) mdbc_wall_pass(model, kernel, lists, ps);
+  else if (model.adami_walls) adami_wall_pass(model, kernel, lists, ps);
   if (sps && delta) density_pass_for<K, true, true>(model, kernel, lists, ps);
   else if (sps) density_pass_for<K, true, false>(model, kernel, lists, ps);
   else if (delta) density_pass_for<K, false, true>(model, kernel, lists, ps);

@@ -17,7 +17,8 @@ constexpr std::array<std::string_view, 3> kViscosities{"sps_viscosity", "artific
                                                         "laminar_viscosity"};
 constexpr std::array<std::string_view, 3> kDensity{"continuity", "shepard_filter", "delta_sph"};
 constexpr std::array<std::string_view, 2> kIntegrators{"predictor_corrector", "symplectic"};
-constexpr std::array<std::string_view, 3> kWalls{"repulsive_walls", "dynamic_boundary", "adami_walls"};
+constexpr std::array<std::string_view, 4> kWalls{"repulsive_walls", "dynamic_boundary", "adami_walls",
+                                                 "mdbc_walls"};
 }  // namespace
 
 std::span<const std::string_view> known_kernels() { return kKernels; }

@@ -6,9 +6,9 @@
 // where the support is cut (a wall, the surface) the weights' centroid sits inside the fluid, so the
 // sensor reads the pressure about h/2 inside: a floor sensor in still water reads low by rho g times
 // 0.72 d0 (quadratic kernel) or 0.61 d0 (Wendland C2), measured in tests/sph/probe_pressure_test.cpp.
-// With adami_walls (context.extrapolate_wall_pressure) the probe reads what that wall model imposes
-// on a boundary particle at its point (sph/physics/adami_walls.hpp, without the wall-acceleration
-// term): the fluid pressures extrapolated hydrostatically to the point,
+// With adami_walls or mdbc_walls (context.extrapolate_wall_pressure) the probe reads what the Adami
+// wall model imposes on a boundary particle at its point (sph/physics/adami_walls.hpp, without the
+// wall-acceleration term), for both models: the fluid pressures extrapolated hydrostatically to the point,
 //   p(r) = max(sum_b (p_b + rho_b g (z_b - z)) W(|r - r_b|) / sum_b W(|r - r_b|), 0),
 // so a sensor on the wall line (or a little in front of it) reads the pressure at the wall, as a
 // flush-mounted transducer does, not the pressure h/2 inside; in the interior of the fluid the

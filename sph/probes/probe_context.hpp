@@ -29,7 +29,7 @@ struct ProbeContext {
   double time_s = 0.0;
   PaddleMotion paddle;                     // current paddle displacement X and velocity U
   double paddle_rest_x_m = 0.0;
-  // adami_walls: the pressure probe reads what the wall model imposes at its point, the fluid's
+  // adami_walls, mdbc_walls: the pressure probe reads what the wall model imposes at its point, the fluid's
   // pressure extrapolated hydrostatically to it with gravity_m_s2 (sph/probes/point_pressure.hpp).
   bool extrapolate_wall_pressure = false;
   double gravity_m_s2 = 0.0;

@@ -1,6 +1,6 @@
 #include "sph/setup/boundary_particles.hpp"
 
-#include "sph/physics/adami_walls.hpp"
+#include "sph/physics/mdbc_walls.hpp"
 #include "sph/setup/polygon_geometry.hpp"
 
 #include <algorithm>
@@ -73,13 +73,13 @@ void validate_wall(const WallPolyline& wall) {
 }
 
 int boundary_layers(const PhysicsConfig& physics, double d0_m) {
-  if (physics.walls.name != AdamiWalls::kName) return physics.walls.layers;
+  if (!lays_wall_layers(physics.walls.name)) return physics.walls.layers;
   const double support_m = 2.0 * physics.kernel.h_coef * std::sqrt(2.0) * d0_m;   // 2h, every kernel
   return std::max(physics.walls.layers, AdamiWalls::layers_to_fill_support(support_m, d0_m));
 }
 
 double first_layer_offset_m(const PhysicsConfig& physics, double d0_m) {
-  return physics.walls.name == AdamiWalls::kName ? AdamiWalls::kFirstLayerOffsetInD0 * d0_m : 0.0;
+  return lays_wall_layers(physics.walls.name) ? AdamiWalls::kFirstLayerOffsetInD0 * d0_m : 0.0;
 }
 
 WallPolyline resampled_wall(const WallPolyline& wall, double spacing_m) {
@@ -165,6 +165,7 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
         particle.normal = j == 0 ? vn.normal[s] : segment_normal;
         particle.density_kg_m3 = rho0_kg_m3;
         particle.structure = structure;
+        particle.wall_depth_m = j == 0 ? offset_m * vn.mitre[s] : offset_m;
         if (j == 0) {
           const bool has_before = s > 0 || closed;
           const Vec2 before = has_before ? half_interval[s > 0 ? s - 1 : segments - 1] : Vec2::Zero();
@@ -182,6 +183,7 @@ void append_wall_particles(const WallPolyline& wall, double spacing_m, int layer
       last.normal = vn.normal.back();
       last.density_kg_m3 = rho0_kg_m3;
       last.structure = structure;
+      last.wall_depth_m = offset_m * vn.mitre.back();
       last.wall_length_m = 0.5 * interval.back();
       out.push_back(last);
     }
@@ -223,6 +225,7 @@ void append_paddle_particles(const PaddleSpec& paddle, double spacing_m, int lay
       particle.density_kg_m3 = rho0_kg_m3;
       particle.structure = structure;
       particle.wall_length_m = (j == 0 || j == n ? 0.5 : 1.0) * height_m / n;
+      particle.wall_depth_m = first_offset_m + layer * d0_m;
       out.push_back(particle);
       if (depths_m != nullptr) depths_m->push_back(first_offset_m + layer * d0_m);
     }

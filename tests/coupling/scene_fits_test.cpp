@@ -5,6 +5,7 @@
 #include "coupling/scene/memory_limit.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
+#include "sph/physics/mdbc_walls.hpp"
 #include "sph/setup/particle_estimate.hpp"
 
 #include <gtest/gtest.h>
@@ -31,7 +32,7 @@ std::string text_of(const fs::path& p) {
 
 // Fluid: at least what the lattice holds and at most 1.6 times it (the perimeter term weighs most in
 // the smallest scenes); boundary: exactly what the builder lays, less the layers it drops from thin
-// walls with adami_walls (at most a fifth of them in the shipped scenes).
+// walls with adami_walls and mdbc_walls (at most a fifth of them in the shipped scenes).
 TEST(ParticleEstimate, BoundsWhatTheBuilderLaysForEveryShippedScene) {
   int scenes = 0;
   for (const auto& dir : fs::directory_iterator(kCases))
@@ -48,7 +49,7 @@ TEST(ParticleEstimate, BoundsWhatTheBuilderLaysForEveryShippedScene) {
       EXPECT_GE(e.fluid, fluid);
       EXPECT_LE(e.fluid, 1.6 * fluid);
       EXPECT_GE(e.boundary, boundary);
-      if (s.physics.walls.name == "adami_walls") EXPECT_LE(e.boundary, 1.25 * boundary);
+      if (sph::lays_wall_layers(s.physics.walls.name)) EXPECT_LE(e.boundary, 1.25 * boundary);
       else EXPECT_EQ(e.boundary, boundary);
     }
   EXPECT_GE(scenes, 30);

@@ -1,4 +1,4 @@
-// Adami walls (sph/physics/adami_walls.hpp): the state the wall pass gives the boundary particles
+// Adami walls (sph/physics/adami_walls.hpp), and what mdbc_walls shares with them (LayeredWalls): the state the wall pass gives the boundary particles
 // (oracle: hydrostatics, exact for a fluid at rest), the mirrored velocities, the builder's layers,
 // the paddle's acceleration, and the properties every wall model keeps: the same state on any thread
 // count, a checkpoint that continues bit-identically, a moving paddle, no particle through a wall.
@@ -25,9 +25,9 @@ namespace {
 constexpr double kD0_m = 0.01;
 constexpr double kLevel_m = 0.145;
 
-PhysicsConfig adami_physics(int threads, const std::string& slip = "free_slip") {
+PhysicsConfig layered_physics(const std::string& walls, int threads, const std::string& slip = "free_slip") {
   PhysicsConfig p;
-  p.walls.name = "adami_walls";
+  p.walls.name = walls;
   p.walls.slip = slip;
   p.viscosity.name = "artificial_viscosity";
   p.viscosity.alpha = 0.02;
@@ -35,19 +35,11 @@ PhysicsConfig adami_physics(int threads, const std::string& slip = "free_slip") 
   p.threads = threads;
   return p;
 }
-
-// The still-water tests' tank (0.4 m, paddle line at x = 0, floor, end wall), built as a scene builds it.
-FluidSetup paddle_tank_setup(const PhysicsConfig& physics) {
-  FluidSetup s;
-  s.d0_m = kD0_m;
-  s.still_water_level_m = kLevel_m;
-  s.physics = physics;
-  s.physics.eos.depth_ref_m = kLevel_m;
-  Geometry g = test::paddle_tank(0.4, 0.3, kLevel_m);
-  g.lattice_origin_m = Vec2(0.0, 0.0);
-  build_initial_state(g, s);
-  return s;
+PhysicsConfig adami_physics(int threads, const std::string& slip = "free_slip") {
+  return layered_physics("adami_walls", threads, slip);
 }
+
+FluidSetup paddle_tank_setup(const PhysicsConfig& physics) { return test::built_paddle_tank(physics, kD0_m, kLevel_m); }
 
 using test::same_state;
 
@@ -199,9 +191,13 @@ void drive(Fluid& f, int from, int to) {
 
 constexpr int kSteps = 200;
 
-TEST(AdamiWalls, OneAndThreeThreadsGiveTheSameStateWithAMovingPaddle) {
+// The properties every layered wall model keeps, for adami_walls and mdbc_walls alike.
+class LayeredWalls : public ::testing::TestWithParam<const char*> {};
+INSTANTIATE_TEST_SUITE_P(Models, LayeredWalls, ::testing::Values("adami_walls", "mdbc_walls"));
+
+TEST_P(LayeredWalls, OneAndThreeThreadsGiveTheSameStateWithAMovingPaddle) {
   for (const char* slip : {"free_slip", "no_slip"}) {
-    PhysicsConfig p1 = adami_physics(1, slip), p3 = adami_physics(3, slip);
+    PhysicsConfig p1 = layered_physics(GetParam(), 1, slip), p3 = layered_physics(GetParam(), 3, slip);
     p1.kernel.gradient_correction = p3.kernel.gradient_correction = true;
     Fluid a(paddle_tank_setup(p1)), b(paddle_tank_setup(p3));
     drive(a, 0, kSteps);
@@ -210,8 +206,8 @@ TEST(AdamiWalls, OneAndThreeThreadsGiveTheSameStateWithAMovingPaddle) {
   }
 }
 
-TEST(AdamiWalls, SaveAndRestoreContinueBitIdenticallyWithAMovingPaddle) {
-  const PhysicsConfig p = adami_physics(2);
+TEST_P(LayeredWalls, SaveAndRestoreContinueBitIdenticallyWithAMovingPaddle) {
+  const PhysicsConfig p = layered_physics(GetParam(), 2);
   Fluid straight(paddle_tank_setup(p));
   drive(straight, 0, kSteps);
   Fluid first(paddle_tank_setup(p));
@@ -223,11 +219,12 @@ TEST(AdamiWalls, SaveAndRestoreContinueBitIdenticallyWithAMovingPaddle) {
   EXPECT_TRUE(same_state(straight, resumed));
 }
 
-// The float pair arithmetic and the symplectic scheme with Shepard filtering run the Adami walls too:
+// The float pair arithmetic and the symplectic scheme with Shepard filtering run the layered walls too:
 // deterministic on one and two threads, and the float run follows the double one.
-TEST(AdamiWalls, FloatPairsShepardAndSymplecticRunDeterministically) {
-  const auto physics = [](int threads, const char* arithmetic) {
-    PhysicsConfig p = adami_physics(threads);
+TEST_P(LayeredWalls, FloatPairsShepardAndSymplecticRunDeterministically) {
+  const std::string walls = GetParam();
+  const auto physics = [&walls](int threads, const char* arithmetic) {
+    PhysicsConfig p = layered_physics(walls, threads);
     p.pair_arithmetic = arithmetic;
     p.time.name = "symplectic";
     p.density.name = "shepard_filter";

@@ -33,6 +33,20 @@ inline Geometry paddle_tank(double length_m, double height_m, double level_m) {
   return g;
 }
 
+// The still-water tests' tank (0.4 m long, 0.3 m high, paddle line at x = 0, floor, end wall) with
+// these physics, built as a scene builds it.
+inline FluidSetup built_paddle_tank(const PhysicsConfig& physics, double d0_m, double level_m) {
+  FluidSetup s;
+  s.d0_m = d0_m;
+  s.still_water_level_m = level_m;
+  s.physics = physics;
+  s.physics.eos.depth_ref_m = level_m;
+  Geometry g = paddle_tank(0.4, 0.3, level_m);
+  g.lattice_origin_m = Vec2(0.0, 0.0);
+  build_initial_state(g, s);
+  return s;
+}
+
 // A flume with a flat floor, a 1:2 ramp and a flat crest, a paddle at x = 0.2 and an end wall; the
 // fill is the trapezoid above the floor and ramp up to 0.3 m.
 inline Geometry ramp_flume() {

@@ -230,6 +230,21 @@ TEST(StabilityHardCases, AdamiWallsHoldTheDamBreakAndTheOvertoppingJetWithoutTri
   EXPECT_LT(energy(jet.end), energy(jet.start));
 }
 
+// mdbc_walls (sph/physics/mdbc_walls.hpp) on the same layers, with the same physics: the same two flows.
+void use_mdbc_walls_and_delta_sph(PhysicsConfig& p) {
+  use_adami_walls_and_delta_sph(p);
+  p.walls.name = "mdbc_walls";
+}
+
+TEST(StabilityHardCases, MdbcWallsHoldTheDamBreakAndTheOvertoppingJetWithoutTrip) {
+  const RunSummary dam = run(dam_break_wall(use_mdbc_walls_and_delta_sph), 1.2, nullptr);
+  expect_stable(dam, 1.2);
+  EXPECT_LT(energy(dam.end), energy(dam.start));
+  const RunSummary jet = run(overtopping_jet(use_mdbc_walls_and_delta_sph), 0.9, nullptr);
+  expect_stable(jet, 0.9);
+  EXPECT_LT(energy(jet.end), energy(jet.start));
+}
+
 TEST(StabilityHardCases, SteepWavePlungesOnTheBeachWithoutTrip) {
   // T = 1 s, H = 0.08 m on 0.16 m depth (H/h = 0.5): breaks on the 1:10 slope.
   const Wave wave{0.08, 1.0, 1.0};

@@ -1,0 +1,152 @@
+// mdbc_walls (sph/physics/mdbc_walls.hpp): the ghost nodes mirror the boundary particles across the
+// wall line; the first-order interpolation reproduces a density linear in space exactly (the oracle
+// of a first-order consistent scheme, on a support cut by a wall as at every ghost node); and in the
+// built tank at rest every boundary particle the fluid reaches carries the hydrostatic pressure of
+// its depth. The properties it shares with adami_walls (threads, checkpoints, float pairs, the
+// moving paddle) are tested for both in adami_walls_test.cpp (LayeredWalls).
+
+#include "sph/fluid.hpp"
+#include "sph/physics/mdbc_walls.hpp"
+#include "sph/physics/quadratic_kernel.hpp"
+#include "sph/physics/tait_equation_of_state.hpp"
+#include "sph/physics/wendland_c2_kernel.hpp"
+#include "setup_test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace coflume::sph {
+namespace {
+
+constexpr double kD0_m = 0.01;
+constexpr double kLevel_m = 0.145;
+
+PhysicsConfig mdbc_physics() {
+  PhysicsConfig p;
+  p.walls.name = "mdbc_walls";
+  p.viscosity.name = "artificial_viscosity";
+  p.viscosity.alpha = 0.02;
+  p.density.name = "delta_sph";
+  p.threads = 1;
+  return p;
+}
+
+// Floor layer k lies (k + 1/2) d0 below the floor line, so its ghost is (k + 1/2) d0 above it; the
+// paddle's layers mirror across x = 0; the corner particle where floor and end wall meet (the
+// mitred vertex) mirrors through the corner point.
+TEST(MdbcWalls, GhostNodesMirrorTheBoundaryParticlesAcrossTheWallLine) {
+  const FluidSetup s = test::built_paddle_tank(mdbc_physics(), kD0_m, kLevel_m);
+  const MdbcWalls m = MdbcWalls::from_setup(s);
+  int floor = 0, paddle = 0;
+  for (std::size_t k = 0; k < s.particles.size(); ++k) {
+    const SeedParticle& sp = s.particles[k];
+    if (sp.role == ParticleRole::fluid) continue;
+    const double gx = sp.position.x() + m.ghost_dx_by_id[k], gz = sp.position.y() + m.ghost_dz_by_id[k];
+    if (sp.role == ParticleRole::wall && sp.position.x() > 0.05 && sp.position.x() < 0.35) {
+      EXPECT_NEAR(gx, sp.position.x(), 1e-12);
+      EXPECT_NEAR(gz, -sp.position.y(), 1e-12);
+      ++floor;
+    }
+    if (sp.role == ParticleRole::paddle) {
+      EXPECT_NEAR(gx, -sp.position.x(), 1e-12);
+      EXPECT_NEAR(gz, sp.position.y(), 1e-12);
+      ++paddle;
+    }
+    const bool corner = std::abs(sp.position.x() - 0.4 - (sp.position.y() < 0 ? -sp.position.y() : 1e9)) < 1e-12;
+    if (sp.role == ParticleRole::wall && corner && sp.position.x() > 0.4) {   // on the diagonal behind (0.4, 0)
+      EXPECT_NEAR(gx, 0.4 - (sp.position.x() - 0.4), 1e-12);
+      EXPECT_NEAR(gz, -sp.position.y(), 1e-12);
+    }
+  }
+  EXPECT_GT(floor, 80);
+  EXPECT_GT(paddle, 80);
+}
+
+// A lattice of fluid particles above a wall z = 0 (the half-plane z > 0 only, as at a ghost node near
+// the wall) with rho = rho0 (1 + 0.03 x - 5 z) (x, z in m): the extrapolated density at points behind the
+// wall must be the linear field's value to round-off, for both a kernel with a smooth gradient and
+// one with a kink, and for ghost nodes at 0.5, 1.5 and 2.5 d0.
+template <class K>
+void expect_linear_field_exact(const K& kernel) {
+  const double rho0 = 1000.0, support = kernel.support_m();
+  const auto rho_at = [&](double x, double z) { return rho0 * (1.0 + 0.03 * x - 5.0 * z); };
+  double worst = 0.0;
+  for (double depth_in_d0 : {0.5, 1.5, 2.5}) {
+    const double xg = 0.013, zg = depth_in_d0 * kD0_m;   // ghost node; the boundary particle mirrors it
+    const double xb = xg, zb = -zg;
+    MdbcWalls::Sums sums;
+    for (int i = -8; i <= 8; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        const double x = (i + 0.5) * kD0_m, z = (j + 0.5) * kD0_m;
+        const double dx = x - xg, dz = z - zg, r2 = dx * dx + dz * dz;
+        if (r2 >= support * support) continue;
+        const double rho = rho_at(x, z), mass = rho0 * kD0_m * kD0_m;
+        const double f = kernel.grad_factor(r2);
+        sums.add(mass, rho, 0.0, 0.0, dx, dz, kernel.w(r2), dx * f, dz * f);
+      }
+    }
+    ASSERT_GE(std::abs(sums.a.determinant()), MdbcWalls::kDeterminantLimit);
+    const double got = MdbcWalls::boundary_density(sums, xb - xg, zb - zg, rho0);
+    worst = std::max(worst, std::abs(got - rho_at(xb, zb)) / rho0);
+    // Shepard's zeroth order alone would miss by the gradient times the distance: far above round-off.
+    EXPECT_GT(std::abs(sums.s(0) / sums.a(0, 0) - rho_at(xb, zb)) / rho0, 1e-3);
+  }
+  std::printf("[mdbc linear field] worst relative density error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(MdbcWalls, FirstOrderInterpolationExtrapolatesALinearDensityFieldExactly) {
+  const double h = 1.3 * std::sqrt(2.0) * kD0_m;
+  expect_linear_field_exact(WendlandC2Kernel(h));
+  expect_linear_field_exact(QuadraticKernel(h));
+}
+
+// No fluid in the support: rho0; a density below rho0 (tension) is held at rho0.
+TEST(MdbcWalls, DryGhostTakesRestDensityAndTensionIsCut) {
+  MdbcWalls::Sums dry;
+  EXPECT_EQ(MdbcWalls::boundary_density(dry, 0.0, -0.01, 1000.0), 1000.0);
+  MdbcWalls::Sums thin;   // one particle: singular A, zeroth order, 990 < rho0
+  thin.add(0.1, 990.0, 0.0, 0.0, 0.0, 0.001, 2.0, 0.0, -10.0);
+  EXPECT_EQ(MdbcWalls::boundary_density(thin, 0.0, -0.01, 1000.0), 1000.0);
+}
+
+// The built state is hydrostatic, rho_f the Tait inverse of rho0 g (H - z_f), curved in z:
+// rho'' = -6 g^2 rho0 / c0^4 to first order. mDBC extrapolates density linearly from the ghost node
+// (z_g = -z_b) to the boundary particle, so it does not give rho0 g (H - z_b) but the Tait pressure of
+// the linear extrapolation, predicted = p(rho(z_g) + rho'(z_g) (z_b - z_g)), which is 3.4e-3 of
+// rho0 g H high for the third floor layer here (c0 = 10 sqrt(gH): 1e-2 rho0 of compression). What
+// remains is the first-order interpolation's error at the ghost on the curved field, of the scale
+// c0^2 |rho''| h^2 / 2 = 3 g h^2 / c0^2 = 0.03 (h/H)^2 (2.4e-4 of rho0 g H here; the kernel's second
+// moment and the cut support set the factor): the bound is twice that scale. Every floor particle,
+// all three layers (each ghost has fluid in its support), must lie within it. (A zeroth-order
+// Shepard value at the ghost would miss by the gradient times 2 d_b, 1e-2 to 5e-2 of rho0 g H.)
+TEST(MdbcWalls, BoundaryParticlesAtRestCarryTheTaitPressureOfTheDensityExtrapolatedFromTheirGhost) {
+  const Fluid fluid(test::built_paddle_tank(mdbc_physics(), kD0_m, kLevel_m));
+  const ParticleView v = fluid.particles();
+  const double rho0 = 1000.0, g = 9.81, scale = rho0 * g * kLevel_m;
+  const TaitEquationOfState eos(rho0, 7.0, 10.0 * std::sqrt(g * kLevel_m));
+  const double h = fluid.smoothing_length_m(), bound = 2.0 * 0.03 * (h / kLevel_m) * (h / kLevel_m);
+  int checked = 0;
+  double worst = 0.0, largest_offset = 0.0;
+  for (std::size_t i = 0; i < v.size; ++i) {
+    if (v.role[i] != ParticleRole::wall || v.x[i] < 0.05 || v.x[i] > 0.35 || v.z[i] > 0.0) continue;
+    const double hydrostatic = rho0 * g * (kLevel_m - v.z[i]);
+    const double zg = -v.z[i], rho_g = eos.density_kg_m3(rho0 * g * (kLevel_m - zg));
+    const double slope = -rho0 * g / (eos.sound_speed_m_s(rho_g) * eos.sound_speed_m_s(rho_g));
+    const double predicted = eos.pressure_pa(rho_g + slope * (v.z[i] - zg));
+    worst = std::max(worst, std::abs(v.p[i] - predicted) / scale);
+    largest_offset = std::max(largest_offset, (predicted - hydrostatic) / scale);
+    EXPECT_EQ(v.u[i], 0.0);
+    EXPECT_EQ(v.w[i], 0.0);
+    ++checked;
+  }
+  std::printf("[mdbc walls at rest] %d floor particles, worst error %.2e of rho0 g H against the prediction "
+              "(bound %.2e); the prediction lies up to %.2e above hydrostatic\n", checked, worst, bound, largest_offset);
+  EXPECT_GT(checked, 80);
+  EXPECT_LT(worst, bound);
+}
+
+}  // namespace
+}  // namespace coflume::sph
