@@ -67,4 +67,20 @@ install(FILES ${PROJECT_BINARY_DIR}/coflume_piston_controller.fmu DESTINATION ${
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/scripts USE_SOURCE_PERMISSIONS
         FILES_MATCHING PATTERN "*.py" PATTERN "*.sh")
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/cases)
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/coflume)   # Debian's name, lower case
+
+# The Debian package (cpack -G DEB in the build folder: coflume_VERSION_ARCH.deb, installed under /usr).
+# The shared libraries' package dependencies are computed by dpkg-shlibdeps from the installed
+# binaries; the Python the plot and study scripts need is recommended, not required.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME coflume)
+set(CPACK_PACKAGE_VENDOR "CoFlume")
+set(CPACK_PACKAGE_CONTACT "CoFlume developers <coflume@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "numerical wave flume: 2D SPH fluid coupled to a piston-wavemaker controller")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy, python3-matplotlib, python3-h5py")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "A 2D weakly compressible SPH fluid and a piston-wavemaker control model with active wave absorption, run as coupled co-simulation components.")
+include(CPack)

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build git pkg-config
   libeigen3-dev libhdf5-dev libsundials-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libspdlog-dev
-  libzip-dev libtinyxml2-dev nlohmann-json3-dev zlib1g-dev zip unzip
+  libzip-dev libtinyxml2-dev nlohmann-json3-dev zlib1g-dev zip unzip file
   python3 python3-numpy python3-matplotlib python3-h5py
 )
 if [ "${1:-}" = "--fuzz" ]; then
