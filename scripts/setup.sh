@@ -3,6 +3,8 @@
 # Idempotent: packages already present are left alone and nothing is fetched when all are there.
 #   scripts/setup.sh          what the build, the tests and the studies need
 #   scripts/setup.sh --fuzz   also clang with libFuzzer and its OpenMP runtime (scripts/fuzz.sh)
+#   scripts/setup.sh --paraview  also ParaView 5.11 with its Python and Xvfb (tests/paraview_test.sh,
+#                             scripts/paraview_view.py headless)
 set -euo pipefail
 
 packages=(
@@ -12,12 +14,13 @@ packages=(
   libzip-dev libtinyxml2-dev nlohmann-json3-dev zlib1g-dev zip unzip file
   python3 python3-numpy python3-matplotlib python3-h5py
 )
-if [ "${1:-}" = "--fuzz" ]; then
-  packages+=(clang libclang-rt-dev libomp-dev)
-elif [ $# -gt 0 ]; then
-  echo "setup: unknown option '$1' (expected --fuzz or nothing)" >&2
-  exit 2
-fi
+for option in "$@"; do
+  case "$option" in
+    --fuzz) packages+=(clang libclang-rt-dev libomp-dev) ;;
+    --paraview) packages+=(paraview python3-paraview xvfb xauth) ;;
+    *) echo "setup: unknown option '$option' (expected --fuzz, --paraview or nothing)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -43,3 +43,11 @@ endif()
 add_test(NAME Install.InstalledFlumeRunsTheDefaultSceneAndFindsItsScripts
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(Install.InstalledFlumeRunsTheDefaultSceneAndFindsItsScripts PROPERTIES TIMEOUT 300)
+
+# ParaView opens a run's snapshots with every XDMF reader, and scripts/paraview_view.py draws it
+# (headless under Xvfb). Skipped where ParaView is not installed (scripts/setup.sh --paraview; CI
+# installs it and runs tests/paraview_test.sh itself, where a skip fails: scripts/test_paraview.sh).
+add_test(NAME ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDrawsTheFluid
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/paraview_test.sh $<TARGET_FILE:flume> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDrawsTheFluid
+                     PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

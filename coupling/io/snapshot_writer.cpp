@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <span>
 #include <stdexcept>
@@ -66,6 +67,10 @@ void write_hdf5(const fs::path& path, const sph::ParticleView& v, double time_s)
   write_dataset(file, "role", H5::PredType::NATIVE_UINT8, v.role.data(), {n});
   write_dataset(file, "structure", H5::PredType::NATIVE_UINT16, v.structure.data(), {n});
   write_dataset(file, "id", H5::PredType::NATIVE_UINT32, v.id.data(), {n});
+  // One vertex cell per particle, cell k = point k: what the Polyvertex topology's connectivity says.
+  std::vector<std::uint32_t> cells(v.size);
+  for (std::size_t k = 0; k < v.size; ++k) cells[k] = static_cast<std::uint32_t>(k);
+  write_dataset(file, "cells", H5::PredType::NATIVE_UINT32, cells.data(), {n});
   H5::Group root = file.openGroup("/");
   const H5::DataSpace scalar(H5S_SCALAR);
   root.createAttribute("time_s", H5::PredType::NATIVE_DOUBLE, scalar).write(H5::PredType::NATIVE_DOUBLE, &time_s);
@@ -153,12 +158,15 @@ void SnapshotWriter::write_xdmf() const {
     // Time with the shortest text that reads back to the same double.
     xml += fmt::format(R"(      <Grid Name="{}" GridType="Uniform">
         <Time Value="{}"/>
-        <Topology TopologyType="Polyvertex" NumberOfElements="{}" NodesPerElement="1"/>
+        <Topology TopologyType="Polyvertex" NumberOfElements="{}" NodesPerElement="1">
+          {}
+        </Topology>
         <Geometry GeometryType="XY">
           {}
         </Geometry>
 )",
-                       f.substr(0, f.size() - 3), e.time_s, n, data_item(f, "geometry", n2, "Float", 8));
+                       f.substr(0, f.size() - 3), e.time_s, n, data_item(f, "cells", n, "UInt", 4),
+                       data_item(f, "geometry", n2, "Float", 8));
     const auto attribute = [&](const char* name, const char* type, const std::string& dims, const char* number_type,
                                int precision) {
       xml += fmt::format(R"(        <Attribute Name="{}" AttributeType="{}" Center="Node">

@@ -1,6 +1,6 @@
 #pragma once
 // Particle snapshots as HDF5 files plus one XDMF collection that ParaView opens (File > Open
-// particles.xdmf, reader "XDMF Reader"; each snapshot is a time step).
+// particles.xdmf, any of its XDMF readers; each snapshot is a time step; scripts/paraview_view.py).
 //
 // Layout (docs/geometry_and_probes.md): in `directory`, one HDF5 file per snapshot,
 // <stem>_NNNNNN.h5 (NNNNNN = 0, 1, 2, ... in writing order), holding at its root
@@ -12,6 +12,9 @@
 //   role       uint8   [N]     0 fluid, 1 wall, 2 paddle (sph::ParticleRole)
 //   structure  uint16  [N]     index into the setup's structure_names
 //   id         uint32  [N]     stable particle identity
+//   cells      uint32  [N]     0, 1, ..., N-1: one vertex cell per particle -> XDMF Topology
+//                              (Polyvertex with its connectivity, so that every ParaView XDMF reader,
+//                              Xdmf3ReaderS included, builds one cell per particle)
 // and the attributes time_s (float64) and particle_count (uint64) on the root group; and
 // <stem>.xdmf, an XDMF 2 Temporal collection with one Uniform grid (Polyvertex topology) per
 // snapshot pointing at those datasets.

@@ -166,6 +166,16 @@ TEST(SnapshotWriter, XdmfIsWellFormedAndReferencesTheDatasets) {
       const auto* topology = grid->FirstChildElement("Topology");
       EXPECT_STREQ(topology->Attribute("TopologyType"), "Polyvertex");
       EXPECT_EQ(topology->UnsignedAttribute("NumberOfElements"), n);
+      // The connectivity: one vertex cell per particle, 0 .. n-1 (Xdmf3ReaderS builds no cells without it).
+      const DataItemRef c = parse_data_item(topology->FirstChildElement("DataItem"));
+      EXPECT_EQ(c.dims, (std::vector<hsize_t>{n}));
+      expect_reference_valid(dir, c);
+      {
+        H5::H5File file((dir / c.file).string(), H5F_ACC_RDONLY);
+        std::vector<hsize_t> dims;
+        const auto cells = read_dataset<std::uint32_t>(file, "cells", H5::PredType::NATIVE_UINT32, dims);
+        for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(cells[k], k);
+      }
       const auto* geometry = grid->FirstChildElement("Geometry");
       EXPECT_STREQ(geometry->Attribute("GeometryType"), "XY");
       const DataItemRef g = parse_data_item(geometry->FirstChildElement("DataItem"));
