@@ -25,8 +25,7 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
     const double ox = mdbc.ghost_dx_by_id[ps.id[j]], oz = mdbc.ghost_dz_by_id[ps.id[j]];
     const double xg = ps.x[j] + ox, zg = ps.z[j] + oz;
     MdbcWalls::Sums sums;
-    // The ghost lies within one cell of its particle's (2 d_b <= the support, the cell's size), so
-    // the cells around the ghost's own hold its whole support.
+    // The cells around the ghost's own hold its whole support (a cell is the support wide).
     for_each_neighbour_range(grid, fs, grid.column_of(xg), grid.row_of(zg), [&](std::uint32_t b, std::uint32_t e, int) {
       for (std::uint32_t k = b; k < e; ++k) {
         const double dx = ps.x[k] - xg, dz = ps.z[k] - zg;   // r_f - r_g
