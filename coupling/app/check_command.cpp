@@ -28,9 +28,11 @@ void register_check_command(CLI::App& app) {
   cmd->add_flag("--no-timing", *no_timing,
                 "do not step the scene to time it (half a second, or 3 steps where a step takes longer); "
                 "estimate from the benchmark's throughput for this CPU's lanes instead");
-  cmd->callback([scene_path, threads, no_timing, max_memory] {
+  auto settings = std::make_shared<std::vector<std::string>>();
+  add_set_option(*cmd, *settings);
+  cmd->callback([scene_path, threads, no_timing, max_memory, settings] {
     try {
-      const scene::Scene s = scene::load_scene(*scene_path);
+      const scene::Scene s = scene::load_scene(*scene_path, scene_settings(*settings));
       scene::check_scene_fits(s, scene::memory_limit(*max_memory));
       run::TimingBudget timing;
       if (*no_timing) timing.max_steps = 0;

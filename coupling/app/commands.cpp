@@ -38,6 +38,19 @@ void add_max_memory_option(CLI::App& cmd, double& bytes) {
       ->check(CLI::PositiveNumber);
 }
 
+CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& settings) {
+  return cmd.add_option("--set", settings,
+                        "set a scene key over the file's, KEY.PATH=VALUE with VALUE read as YAML, e.g. "
+                        "physics.kernel.name=wendland_c2 or d0_m=0.005 (repeatable, applied in order; "
+                        "checked like the file)");
+}
+
+std::vector<scene::SceneSetting> scene_settings(const std::vector<std::string>& settings) {
+  std::vector<scene::SceneSetting> out;
+  for (const std::string& s : settings) out.push_back(scene::parse_setting(s));
+  return out;
+}
+
 void register_all_commands(CLI::App& app) {
   register_run_command(app);
   register_check_command(app);

@@ -45,6 +45,7 @@ void register_run_command(CLI::App& app) {
     std::string out;
     std::string resume;
     std::vector<std::string> monitors;  // --monitor KEY=VALUE
+    std::vector<std::string> settings;  // --set KEY.PATH=VALUE
     run::RunOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -71,6 +72,7 @@ void register_run_command(CLI::App& app) {
       "with --resume: set a physics.monitors key over the scene copy's, e.g. density_ratio_max=1.5 "
       "(repeatable; for a run a monitor stopped; later resumes keep it)");
   monitor->needs(resume);
+  add_set_option(*cmd, args->settings)->excludes(resume);
   cmd->callback([args] {
     const bool resuming = !args->resume.empty();
     if (!resuming && (args->scene.empty() || args->out.empty())) {
@@ -95,7 +97,7 @@ void register_run_command(CLI::App& app) {
         const run::RunResult r = run::resume_run(args->options);
         set_exit_code(report(r, "resumed run", args->resume));
       } else {
-        const scene::Scene s = scene::load_scene(args->scene);
+        const scene::Scene s = scene::load_scene(args->scene, scene_settings(args->settings));
         set_exit_code(report(run::run_scene(s, args->options), s.name, args->out));
       }
     } catch (const scene::SceneError& e) {

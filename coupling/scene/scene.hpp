@@ -3,6 +3,7 @@
 // scene_schema.cpp. The physics and geometry land directly in the SPH contract structs, so the
 // loader is the only place that knows both YAML and the solver's config.
 
+#include "coupling/scene/scene_composition.hpp"
 #include "sph/fluid_setup.hpp"
 #include "sph/probes/probe.hpp"
 #include "sph/setup/geometry.hpp"
@@ -87,11 +88,14 @@ struct Scene {
 // written out takes about 3 MB.
 inline constexpr std::size_t kMaxSceneFileBytes = std::size_t{8} << 20;
 
-// Loads and validates a scene; throws SceneError (file, line, key, expectation) on any problem.
-Scene load_scene(const std::string& path);
+// Loads and validates a scene, with its bases and the --set values over it
+// (coupling/scene/scene_composition.hpp); throws SceneError (file, line, key, expectation) on any
+// problem, naming the file (a base, or the --set) where the offending value was written.
+Scene load_scene(const std::string& path, const std::vector<SceneSetting>& settings = {});
 // The text of a scene file within the bounds above; SceneError (line 0) otherwise.
 std::string read_scene_file(const std::string& path);
-Scene load_scene_text(const std::string& yaml_text, const std::string& file_label);
+Scene load_scene_text(const std::string& yaml_text, const std::string& file_label,
+                      const std::vector<SceneSetting>& settings = {});
 
 // The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override (VALUE read as
 // a YAML scalar: 1.5, 10, false), for `flume run --resume DIR --monitor KEY=VALUE`. The text itself

@@ -1,4 +1,5 @@
 #include "coupling/scene/scene.hpp"
+#include "coupling/scene/scene_composition.hpp"
 #include "coupling/fmu/fmu_component.hpp"
 #include "sph/probes/probe.hpp"
 #include "coupling/scene/scene_schema.hpp"
@@ -19,12 +20,10 @@ namespace coflume::scene {
 
 namespace {
 
-YAML::Node parse_yaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg);
-  }
+// An error at `node` for `key`, named by the file (or --set) that wrote the key.
+[[noreturn]] void fail_at(const LoadContext& ctx, const YAML::Node& node, const std::string& key,
+                          const std::string& expected) {
+  throw SceneError(ctx.file_of(key), ctx.line_in_source(node, key), key, expected);
 }
 
 // The depth for the speed of sound, when the scene leaves it to us: the still-water depth above
@@ -38,25 +37,23 @@ double default_depth_ref(const SceneInput& in) {
 
 // The probe a controller (built in or FMU) measures at, find_absorption_gauge's, which it must
 // have. `key` names the controller section in the error.
-const ProbeRequest& absorption_gauge(const Scene& s, const std::string& file, const YAML::Node& node,
+const ProbeRequest& absorption_gauge(const Scene& s, const LoadContext& ctx, const YAML::Node& node,
                                      const std::string& key) {
   const ProbeRequest* gauge = find_absorption_gauge(s.probes);
-  if (!gauge)
-    throw SceneError(file, line_of(node), key,
-                     "a controller needs a paddle_surface_elevation probe (its absorption gauge)");
+  if (!gauge) fail_at(ctx, node, key, "a controller needs a paddle_surface_elevation probe (its absorption gauge)");
   return *gauge;
 }
 
 // The controller against the scene: it needs a paddle, its depth defaults to the scene's, its own
 // validation (the PistonController constructor) must pass, and the generated wave must fit the stroke.
-void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, const std::string& file,
+void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, const LoadContext& ctx,
                       const YAML::Node& node) {
   if (s.fluid == "sph" && !s.geometry.paddle.present)
-    throw SceneError(file, line_of(node), "controller", "a controller needs a geometry.paddle to drive");
+    fail_at(ctx, node, "controller", "a controller needs a geometry.paddle to drive");
   // The gauge sits at the distance in front of the paddle the controller assumes for its target.
-  const ProbeRequest* gauge = &absorption_gauge(s, file, node, "controller");
+  const ProbeRequest* gauge = &absorption_gauge(s, ctx, node, "controller");
   if (std::abs(gauge->offset_m - c.gauge_distance_m) > 1e-12)
-    throw SceneError(file, line_of(node["gauge_distance_m"]), "controller.gauge_distance_m",
+    fail_at(ctx, node["gauge_distance_m"], "controller.gauge_distance_m",
                      fmt::format("expected the offset of the paddle_surface_elevation probe '{}' "
                                  "({:g} m), got {:g} m",
                                  gauge->name, gauge->offset_m, c.gauge_distance_m));
@@ -65,7 +62,7 @@ void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, cons
   try {
     const wavemaker::PistonController probe(c);
   } catch (const std::invalid_argument& e) {
-    throw SceneError(file, line_of(node), "controller", e.what());
+    fail_at(ctx, node, "controller", e.what());
   }
   const auto& g = c.generation;
   if ((g.signal == "regular" || g.signal == "regular_second_order") && g.height_m > 0.0) {
@@ -73,7 +70,7 @@ void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, cons
     const double kh = wavemaker::wave_number_per_m(omega, c.depth_m, c.gravity_m_per_s2) * c.depth_m;
     const double amplitude_m = 0.5 * g.height_m / wavemaker::piston_height_to_stroke(kh);
     if (amplitude_m > c.limits.max_displacement_m)
-      throw SceneError(file, line_of(node["generation"]["height_m"]), "controller.generation.height_m",
+      fail_at(ctx, node["generation"]["height_m"], "controller.generation.height_m",
                        fmt::format("the wave needs a paddle amplitude of {:.4g} m (Biesel, kh = {:.3f}), "
                                    "beyond controller.limits.max_displacement_m = {:.4g} m",
                                    amplitude_m, kh, c.limits.max_displacement_m));
@@ -82,29 +79,29 @@ void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, cons
 
 // The FMU must exist, load (archive, model description, binary, every fmi2 function) and have the
 // variables the coupling connects; the scene needs the absorption gauge probe that feeds it.
-void check_controller_fmu(ControllerFmuRequest& r, const Scene& s, const std::string& file,
+void check_controller_fmu(ControllerFmuRequest& r, const Scene& s, const LoadContext& ctx,
                           const YAML::Node& node) {
   namespace fs = std::filesystem;
   const fs::path p(r.path);
-  r.resolved_path = p.is_absolute() ? p.string() : (fs::path(file).parent_path() / p).string();
-  const int line = line_of(node["path"]);
+  // A relative path is relative to the scene file given to the command (also for a base's path).
+  r.resolved_path = p.is_absolute() ? p.string() : (fs::path(ctx.file).parent_path() / p).string();
   if (!fs::is_regular_file(r.resolved_path))
-    throw SceneError(file, line, "controller_fmu.path", "expected an FMU file; '" + r.resolved_path +
-                                                            "' does not exist");
+    fail_at(ctx, node["path"], "controller_fmu.path", "expected an FMU file; '" + r.resolved_path + "' does not exist");
   try {
     const auto fmu = fmu::FmuComponent::load(r.resolved_path);
     for (const char* v : {"eta_measured_m", "paddle_x_m", "paddle_u_m_s"}) (void)fmu->description().variable(v);
   } catch (const std::exception& e) {
-    throw SceneError(file, line, "controller_fmu.path", std::string("cannot use the FMU: ") + e.what());
+    fail_at(ctx, node["path"], "controller_fmu.path", std::string("cannot use the FMU: ") + e.what());
   }
-  (void)absorption_gauge(s, file, node, "controller_fmu");
+  (void)absorption_gauge(s, ctx, node, "controller_fmu");
 }
 
-Scene assemble(SceneInput in, const std::string& file, const YAML::Node& root) {
+Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
+  const std::string& file = ctx.file;
   if (in.fluid == "sph" && in.physics.eos.depth_ref_m == 0.0) {
     in.physics.eos.depth_ref_m = default_depth_ref(in);
     if (!(in.physics.eos.depth_ref_m > 0.0))
-      throw SceneError(file, line_of(root["still_water_level_m"]), "still_water_level_m",
+      fail_at(ctx, root["still_water_level_m"], "still_water_level_m",
                        "expected the still-water level above the lowest fill vertex (no depth for "
                        "the speed of sound)");
   }
@@ -138,35 +135,48 @@ Scene assemble(SceneInput in, const std::string& file, const YAML::Node& root) {
       try {
         sph::validate(specs[i]);
       } catch (const std::invalid_argument& e) {
-        throw SceneError(file, line_of(root["probes"][i]), fmt::format("probes[{}]", i), e.what());
+        fail_at(ctx, root["probes"][i], fmt::format("probes[{}]", i), e.what());
       }
     }
   }
   if (in.controller && in.controller_fmu)
-    throw SceneError(file, line_of(root["controller_fmu"]), "controller_fmu",
+    fail_at(ctx, root["controller_fmu"], "controller_fmu",
                      "expected either controller or controller_fmu, not both");
   if (in.controller_fmu) {
     s.controller_fmu = std::move(in.controller_fmu);
-    check_controller_fmu(*s.controller_fmu, s, file, root["controller_fmu"]);
+    check_controller_fmu(*s.controller_fmu, s, ctx, root["controller_fmu"]);
   }
   if (in.controller) {
     s.controller = std::move(in.controller);
-    check_controller(*s.controller, s, file, root["controller"]);
+    check_controller(*s.controller, s, ctx, root["controller"]);
   }
   return s;
 }
 
+// The composed scene as one self-contained file (the run's scene.yaml: a resume reads it without
+// the bases), headed by what it was composed from.
+std::string composed_text(const YAML::Node& root, const std::string& file, const std::vector<SceneSetting>& settings) {
+  YAML::Emitter out;
+  std::string from = "composed by flume from " + file + " and its bases";
+  for (const SceneSetting& s : settings) from += ", --set " + s.key_path + "=" + s.value;
+  out << YAML::Comment(from) << YAML::Newline << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace
 
-Scene load_scene_text(const std::string& yaml_text, const std::string& file_label) {
-  const YAML::Node root = parse_yaml(yaml_text, file_label);
+Scene load_scene_text(const std::string& yaml_text, const std::string& file_label,
+                      const std::vector<SceneSetting>& settings) {
+  SceneSources sources(file_label);
+  const YAML::Node root = compose_scene(yaml_text, file_label, settings, sources);
   if (!root.IsDefined() || root.IsNull())
     throw SceneError(file_label, 0, "", "the scene is empty");
   LoadContext ctx{file_label};
+  ctx.sources = &sources;
   SceneInput in;
   scene_schema().load(root, in, ctx, "");
-  Scene s = assemble(std::move(in), file_label, root);
-  s.source_text = yaml_text;
+  Scene s = assemble(std::move(in), ctx, root);
+  s.source_text = sources.composed() ? composed_text(root, file_label, settings) : yaml_text;
   return s;
 }
 
@@ -208,7 +218,9 @@ std::string read_scene_file(const std::string& path) {
   return text;
 }
 
-Scene load_scene(const std::string& path) { return load_scene_text(read_scene_file(path), path); }
+Scene load_scene(const std::string& path, const std::vector<SceneSetting>& settings) {
+  return load_scene_text(read_scene_file(path), path, settings);
+}
 
 sph::FluidSetup build_fluid_setup(const Scene& scene) {
   sph::FluidSetup setup;
@@ -230,6 +242,7 @@ std::string scene_format_markdown() {
   static_assert(kMaxSceneFileBytes == std::size_t{8} << 20 && kMaxSceneValues == 1'000'000 &&
                 kMaxSceneVertices == 100'000);
   static_assert(sph::kPeakBytesPerParticle == 512.0 && sph::kBaseBytes == 64.0 * 1024 * 1024);
+  static_assert(kMaxBaseDepth == 8);
   std::string out =
       "# Scene format\n\n"
       "Generated by `flume scene-format` from the declarations in "
@@ -248,7 +261,16 @@ std::string scene_format_markdown() {
       "or `--max-memory`. Wall vertices closer than the boundary spacing are merged (docs/robustness.md).\n\n"
       "Sections with a `name` (or `kind`) key choose one registered option; keys marked with "
       "\"applies to\" are accepted only for those options. A section left out takes its "
-      "defaults, which are the seed study's choices.\n";
+      "defaults, which are the seed study's choices.\n\n"
+      "Variants: a scene may start from another with the top-level key `base: other.yaml` (a path "
+      "relative to the file that names it; a base may have its own base, at most 8 deep, no cycle). "
+      "The file's keys are merged over the base's key by key: a section merges into the base's "
+      "section, any other value (a number, a name, a list such as `probes` or `points_m`) replaces "
+      "the base's. `flume run` and `flume check` take `--set KEY.PATH=VALUE` (repeatable, applied in "
+      "order after the files; VALUE is YAML: `--set physics.kernel.name=wendland_c2`, "
+      "`--set d0_m=0.005`). Errors name the file and line where the offending value was written, a "
+      "base's or the `--set`'s. The run's `scene.yaml` is then the composed scene written out whole "
+      "(no `base:`), so that a resume needs no other file.\n";
   scene_schema().document(out, "");
   return out;
 }

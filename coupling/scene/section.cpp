@@ -1,5 +1,7 @@
 #include "coupling/scene/section.hpp"
 
+#include "coupling/scene/scene_composition.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -24,7 +26,15 @@ std::string Bounds::text() const {
 
 void LoadContext::fail(const YAML::Node& at, const std::string& key_path,
                        const std::string& expected) const {
-  throw SceneError(file, line_of(at), key_path, expected);
+  throw SceneError(file_of(key_path), line_in_source(at, key_path), key_path, expected);
+}
+
+const std::string& LoadContext::file_of(const std::string& key_path) const {
+  return sources ? sources->file_of(key_path) : file;
+}
+
+int LoadContext::line_in_source(const YAML::Node& at, const std::string& key_path) const {
+  return SceneSources::is_setting(file_of(key_path)) ? 0 : line_of(at);
 }
 
 void LoadContext::count_value(const YAML::Node& at, const std::string& key_path) const {

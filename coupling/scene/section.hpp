@@ -49,13 +49,23 @@ struct Bounds {
 inline constexpr std::size_t kMaxSceneValues = 1'000'000;
 inline constexpr std::size_t kMaxSceneVertices = 100'000;
 
+class SceneSources;   // coupling/scene/scene_composition.hpp
+
 // What a load needs to report an error, and what it has read so far (the bounds above).
 struct LoadContext {
   std::string file;
   mutable std::size_t values_read = 0;
   mutable std::size_t vertices_read = 0;
+  // A composed scene (a base, --set): where each key was written; null for a single file.
+  const SceneSources* sources = nullptr;
+  // The error at `at`, named by the file that wrote key_path and the node's line there (line 0 for
+  // a --set value).
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key_path,
                          const std::string& expected) const;
+  // The file that wrote key_path (`file` for a single-file scene).
+  const std::string& file_of(const std::string& key_path) const;
+  // The line of `at` in that file (0 for a --set value).
+  int line_in_source(const YAML::Node& at, const std::string& key_path) const;
   // Counts one value read at `at`; fails past kMaxSceneValues.
   void count_value(const YAML::Node& at, const std::string& key_path) const;
 };
