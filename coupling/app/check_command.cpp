@@ -30,8 +30,20 @@ void register_check_command(CLI::App& app) {
                 "estimate from the benchmark's throughput for this CPU's lanes instead");
   auto settings = std::make_shared<std::vector<std::string>>();
   add_set_option(*cmd, *settings);
-  cmd->callback([scene_path, threads, no_timing, max_memory, settings] {
+  auto resolved = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--resolved", *resolved,
+                "print the complete scene as loaded instead of the summary: its bases and --set applied, "
+                "every default filled in, only the keys of the chosen options (a scene file itself)");
+  cmd->add_flag("--json", *json, "with --resolved: as JSON (for scripts)")->needs("--resolved");
+  cmd->callback([scene_path, threads, no_timing, max_memory, settings, resolved, json] {
     try {
+      if (*resolved) {
+        const scene::ResolvedValue r = scene::resolved_scene(*scene_path, scene_settings(*settings));
+        std::cout << (*json ? r.dump(2) + "\n" : scene::resolved_scene_yaml(r));
+        set_exit_code(0);
+        return;
+      }
       const scene::Scene s = scene::load_scene(*scene_path, scene_settings(*settings));
       scene::check_scene_fits(s, scene::memory_limit(*max_memory));
       run::TimingBudget timing;

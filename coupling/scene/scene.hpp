@@ -4,6 +4,7 @@
 // loader is the only place that knows both YAML and the solver's config.
 
 #include "coupling/scene/scene_composition.hpp"
+#include "coupling/scene/section.hpp"
 #include "sph/fluid_setup.hpp"
 #include "sph/probes/probe.hpp"
 #include "sph/setup/geometry.hpp"
@@ -96,6 +97,16 @@ Scene load_scene(const std::string& path, const std::vector<SceneSetting>& setti
 std::string read_scene_file(const std::string& path);
 Scene load_scene_text(const std::string& yaml_text, const std::string& file_label,
                       const std::vector<SceneSetting>& settings = {});
+
+// The scene as the schema read it (bases and --set applied, every default filled in, only the keys
+// that apply to the chosen options), for `flume check --resolved [--json]`; the scene is validated
+// first as load_scene does (SceneError). Derived values keep their schema value (depth_ref_m 0:
+// derived from the geometry).
+ResolvedValue resolved_scene(const std::string& path, const std::vector<SceneSetting>& settings = {});
+// That scene as YAML (a scene file the loader accepts as it is; a key whose value is non-finite, a
+// default meaning "unset" such as no limit, is left out, so that it takes that default again; JSON
+// shows it as null).
+std::string resolved_scene_yaml(const ResolvedValue& resolved);
 
 // The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override (VALUE read as
 // a YAML scalar: 1.5, 10, false), for `flume run --resume DIR --monitor KEY=VALUE`. The text itself

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -165,8 +166,11 @@ std::string composed_text(const YAML::Node& root, const std::string& file, const
 
 }  // namespace
 
-Scene load_scene_text(const std::string& yaml_text, const std::string& file_label,
-                      const std::vector<SceneSetting>& settings) {
+namespace {
+
+// The scene, and with `resolved` every key the schema read with its value (defaults included).
+Scene load_composed(const std::string& yaml_text, const std::string& file_label,
+                    const std::vector<SceneSetting>& settings, ResolvedValue* resolved) {
   SceneSources sources(file_label);
   const YAML::Node root = compose_scene(yaml_text, file_label, settings, sources);
   if (!root.IsDefined() || root.IsNull())
@@ -175,9 +179,72 @@ Scene load_scene_text(const std::string& yaml_text, const std::string& file_labe
   ctx.sources = &sources;
   SceneInput in;
   scene_schema().load(root, in, ctx, "");
+  if (resolved) *resolved = scene_schema().resolve(in);
   Scene s = assemble(std::move(in), ctx, root);
   s.source_text = sources.composed() ? composed_text(root, file_label, settings) : yaml_text;
   return s;
+}
+
+bool plain_yaml_word(const std::string& s) {
+  static const std::vector<std::string> reserved{"true", "false", "null", "yes", "no", "on", "off", "y", "n"};
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '/' || c == '-')) return false;
+  std::string lower = s;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  return std::find(reserved.begin(), reserved.end(), lower) == reserved.end();
+}
+
+bool all_scalars(const ResolvedValue& v) {
+  return std::all_of(v.begin(), v.end(), [](const ResolvedValue& e) {
+    return e.is_primitive() || (e.is_array() && std::all_of(e.begin(), e.end(), [](const ResolvedValue& x) { return x.is_primitive(); }));
+  });
+}
+
+void emit_yaml(YAML::Emitter& out, const ResolvedValue& v) {
+  if (v.is_object()) {
+    out << YAML::BeginMap;
+    for (const auto& [key, value] : v.items()) {
+      // A non-finite default means "unset" (no limit, derived): left out, it is the default again.
+      if (value.is_number_float() && !std::isfinite(value.get<double>())) continue;
+      out << YAML::Key << key << YAML::Value;
+      emit_yaml(out, value);
+    }
+    out << YAML::EndMap;
+  } else if (v.is_array()) {
+    out << (all_scalars(v) ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+    for (const ResolvedValue& e : v) emit_yaml(out, e);
+    out << YAML::EndSeq;
+  } else if (v.is_boolean()) {
+    out << (v.get<bool>() ? "true" : "false");
+  } else if (v.is_number_integer()) {
+    out << v.get<long long>();
+  } else if (v.is_number()) {
+    out << fmt::format("{}", v.get<double>());   // the shortest text that reads back to the same double
+  } else {
+    const std::string text = v.get<std::string>();
+    if (plain_yaml_word(text)) out << text;
+    else out << YAML::DoubleQuoted << text;
+  }
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& yaml_text, const std::string& file_label,
+                      const std::vector<SceneSetting>& settings) {
+  return load_composed(yaml_text, file_label, settings, nullptr);
+}
+
+ResolvedValue resolved_scene(const std::string& path, const std::vector<SceneSetting>& settings) {
+  ResolvedValue resolved;
+  (void)load_composed(read_scene_file(path), path, settings, &resolved);
+  return resolved;
+}
+
+std::string resolved_scene_yaml(const ResolvedValue& resolved) {
+  YAML::Emitter out;
+  emit_yaml(out, resolved);
+  return std::string(out.c_str()) + "\n";
 }
 
 Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
@@ -270,7 +337,10 @@ std::string scene_format_markdown() {
       "order after the files; VALUE is YAML: `--set physics.kernel.name=wendland_c2`, "
       "`--set d0_m=0.005`). Errors name the file and line where the offending value was written, a "
       "base's or the `--set`'s. The run's `scene.yaml` is then the composed scene written out whole "
-      "(no `base:`), so that a resume needs no other file.\n";
+      "(no `base:`), so that a resume needs no other file. `flume check SCENE --resolved [--json]` prints "
+      "the complete scene as loaded: bases and `--set` applied, every default filled in, only the keys "
+      "of the chosen options (a key whose default means unset, such as no limit, is left out of the "
+      "YAML and is null in the JSON); the YAML is itself a scene that loads to the same values.\n";
   scene_schema().document(out, "");
   return out;
 }

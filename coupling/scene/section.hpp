@@ -11,6 +11,7 @@
 #include "coupling/scene/scene_error.hpp"
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -101,6 +102,10 @@ struct ParamDoc {
 std::string markdown_table(const std::string& heading, const std::string& description,
                            const std::vector<ParamDoc>& rows);
 
+// A loaded value for --resolved, typed and in the schema's key order (null: absent).
+using ResolvedValue = nlohmann::ordered_json;
+inline ResolvedValue point_value(const Vec2& p) { return ResolvedValue::array({p.x(), p.y()}); }
+
 template <class T>
 class Section {
  public:
@@ -122,7 +127,8 @@ class Section {
         {}, [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_text(n, ctx, path);  // membership checked by selected()
         },
-        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{});
+        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{},
+        [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -137,7 +143,7 @@ class Section {
             (t.*field).push_back(
                 read_real(n[i], ctx, path + "[" + std::to_string(i) + "]", "", Bounds::none()));
         },
-        [=](T& t) { (t.*field).clear(); });
+        [=](T& t) { (t.*field).clear(); }, [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -149,7 +155,8 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_real(n, ctx, path, unit, bounds);
         },
-        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{});
+        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{},
+        [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -162,7 +169,8 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = static_cast<I>(read_integer(n, ctx, path, bounds));
         },
-        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{});
+        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{},
+        [=](const T& t) { return ResolvedValue(static_cast<long long>(t.*field)); });
     return *this;
   }
 
@@ -174,7 +182,8 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_text(n, ctx, path);
         },
-        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{});
+        def ? std::function<void(T&)>([=](T& t) { t.*field = *def; }) : std::function<void(T&)>{},
+        [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -184,7 +193,7 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_prose(n, ctx, path);
         },
-        [=](T& t) { t.*field = def; });
+        [=](T& t) { t.*field = def; }, [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -195,7 +204,7 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_flag(n, ctx, path);
         },
-        [=](T& t) { t.*field = def; });
+        [=](T& t) { t.*field = def; }, [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -205,7 +214,7 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_names(n, ctx, path);
         },
-        [=](T& t) { (t.*field).clear(); });
+        [=](T& t) { (t.*field).clear(); }, [=](const T& t) { return ResolvedValue(t.*field); });
     return *this;
   }
 
@@ -216,7 +225,7 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_point(n, ctx, path, unit);
         },
-        {});
+        {}, [=](const T& t) { return point_value(t.*field); });
     return *this;
   }
 
@@ -227,7 +236,8 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_point(n, ctx, path, unit);
         },
-        [=](T& t) { t.*field = std::nullopt; });
+        [=](T& t) { t.*field = std::nullopt; },
+        [=](const T& t) { return t.*field ? point_value(*(t.*field)) : ResolvedValue(); });
     return *this;
   }
 
@@ -240,7 +250,11 @@ class Section {
         [=](const YAML::Node& n, T& t, const LoadContext& ctx, const std::string& path) {
           t.*field = read_points(n, ctx, path, unit, min_count);
         },
-        {});
+        {}, [=](const T& t) {
+          ResolvedValue list = ResolvedValue::array();
+          for (const Vec2& p : t.*field) list.push_back(point_value(p));
+          return list;
+        });
     return *this;
   }
 
@@ -256,7 +270,8 @@ class Section {
           s->load(n, t.*field, ctx, path);
         },
         required ? std::function<void(T&)>{}
-                 : std::function<void(T&)>([=](T& t) { s->load_defaults(t.*field); }));
+                 : std::function<void(T&)>([=](T& t) { s->load_defaults(t.*field); }),
+        [=](const T& t) { return s->resolve(t.*field); });
     children_.push_back([s](std::string& out, const std::string& path) { s->document(out, path); });
     child_keys_.push_back(key);
     return *this;
@@ -273,7 +288,8 @@ class Section {
           s->load(n, value, ctx, path);
           t.*field = std::move(value);
         },
-        [=](T& t) { t.*field = std::nullopt; });
+        [=](T& t) { t.*field = std::nullopt; },
+        [=](const T& t) { return t.*field ? s->resolve(*(t.*field)) : ResolvedValue(); });
     children_.push_back([s](std::string& out, const std::string& path) { s->document(out, path); });
     child_keys_.push_back(key);
     return *this;
@@ -299,7 +315,12 @@ class Section {
           }
         },
         min_items ? std::function<void(T&)>{}
-                  : std::function<void(T&)>([=](T& t) { (t.*field).clear(); }));
+                  : std::function<void(T&)>([=](T& t) { (t.*field).clear(); }),
+        [=](const T& t) {
+          ResolvedValue items = ResolvedValue::array();
+          for (const U& v : t.*field) items.push_back(s->resolve(v));
+          return items;
+        });
     children_.push_back(
         [s](std::string& out, const std::string& path) { s->document(out, path + "[]"); });
     child_keys_.push_back(key);
@@ -359,6 +380,20 @@ class Section {
     }
   }
 
+  // The section as loaded: every key that applies to its chosen option with its value, defaults
+  // included, absent optional values left out (what `flume check --resolved` prints).
+  ResolvedValue resolve(const T& t) const {
+    ResolvedValue out = ResolvedValue::object();
+    const std::string choice =
+        selector_key_.empty() ? std::string() : find(selector_key_)->emit(t).template get<std::string>();
+    for (const Entry& e : entries_) {
+      if (!applies(e, choice)) continue;
+      ResolvedValue v = e.emit(t);
+      if (!v.is_null()) out[e.doc.key] = std::move(v);
+    }
+    return out;
+  }
+
   void document(std::string& out, const std::string& path) const {
     std::vector<ParamDoc> rows;
     for (const Entry& e : entries_) rows.push_back(e.doc);
@@ -374,14 +409,15 @@ class Section {
     std::vector<std::string> applies_to;
     std::function<void(const YAML::Node&, T&, const LoadContext&, const std::string&)> load;
     std::function<void(T&)> set_default;  // empty: required
+    std::function<ResolvedValue(const T&)> emit;   // the loaded value (null: absent)
   };
 
   void add(ParamDoc doc, std::vector<std::string> applies_to,
            std::function<void(const YAML::Node&, T&, const LoadContext&, const std::string&)> load,
-           std::function<void(T&)> set_default) {
+           std::function<void(T&)> set_default, std::function<ResolvedValue(const T&)> emit) {
     if (find(doc.key)) throw std::logic_error("scene schema: key '" + doc.key + "' declared twice");
     entries_.push_back({std::move(doc), std::move(applies_to), std::move(load),
-                        std::move(set_default)});
+                        std::move(set_default), std::move(emit)});
   }
 
   const Entry* find(const std::string& key) const {

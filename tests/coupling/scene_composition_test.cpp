@@ -161,3 +161,34 @@ TEST_F(SceneComposition, ComposedTextLoadsWithoutItsBasesToTheSameScene) {
 
 }  // namespace
 }  // namespace coflume::scene
+
+namespace coflume::scene {
+namespace {
+
+// `flume check --resolved`: every default filled in, only the chosen options' keys, and the YAML it
+// prints is a scene that resolves to the same values again, for every shipped scene.
+TEST(ResolvedScene, FillsEveryDefaultAndReloadsToTheSameValuesForEveryShippedScene) {
+  const std::string cases = std::string(COFLUME_SOURCE_DIR) + "/cases";
+  const fs::path tmp = fs::temp_directory_path() / ("coflume_resolved_" + std::to_string(::getpid()) + ".yaml");
+  int scenes = 0;
+  for (const auto& dir : fs::directory_iterator(cases))
+    for (const auto& f : fs::directory_iterator(dir.path())) {
+      if (f.path().extension() != ".yaml") continue;
+      SCOPED_TRACE(f.path().string());
+      const ResolvedValue r = resolved_scene(f.path().string());
+      std::ofstream(tmp) << resolved_scene_yaml(r);
+      EXPECT_EQ(resolved_scene(tmp.string()).dump(), r.dump());   // dump: NaN (unset) compares as null
+      ++scenes;
+    }
+  fs::remove(tmp);
+  EXPECT_GE(scenes, 30);
+  const ResolvedValue still = resolved_scene(cases + "/still_water/scene.yaml");
+  EXPECT_EQ(still["physics"]["kernel"]["name"], "quadratic");           // not in the file: the default
+  EXPECT_DOUBLE_EQ(still["physics"]["kernel"]["h_coef"].get<double>(), 0.92);
+  EXPECT_TRUE(still["physics"]["monitors"].contains("density_ratio_max"));
+  EXPECT_FALSE(still["physics"]["walls"].contains("slip"));             // applies to adami/mdbc only
+  EXPECT_EQ(still["physics"]["viscosity"]["alpha"], 0.02);              // what the file says
+}
+
+}  // namespace
+}  // namespace coflume::scene
