@@ -34,7 +34,6 @@ import argparse
 import json
 import math
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -93,44 +92,35 @@ def group_velocity_m_s(period_s, depth_m):
     return 0.5 * c * (1 + kh2 / math.sinh(kh2))
 
 
-def scene_number(text, key, default=None):
-    """The first `key: number` in a scene's text (the scenes of this study write each key once)."""
-    m = re.search(r"\b" + re.escape(key) + r":\s*([-+0-9.eE]+)", text)
-    if m:
-        return float(m.group(1))
-    if default is None:
-        raise ValueError(f"scene has no '{key}'")
-    return default
+def resolved_scene(scene_path, flume=None):
+    """The scene as flume loads it, every default filled in (`flume check --resolved --json`)."""
+    flume = flume or os.path.join(REPO, "build", "flume")
+    out = subprocess.run([flume, "check", scene_path, "--resolved", "--json"], check=True,
+                         capture_output=True, text=True)
+    return json.loads(out.stdout)
 
 
-def scene_parameters(scene_path):
+def scene_parameters(scene_path, flume=None):
     """The numbers the analysis needs from a scene: resolution, flume length, gauges, physics."""
-    text = open(scene_path).read()
-    walls = re.search(r"points_m:\s*\[\[[^\]]*\],\s*\[([-0-9.]+),", text)
-    if not walls:
-        raise ValueError(f"{scene_path}: no flume wall polyline")
-    gauges = [(m.group(1), float(m.group(2))) for m in
-              re.finditer(r"\{name:\s*(\w+),\s*kind:\s*surface_elevation,\s*x_m:\s*([-0-9.]+)\}", text)]
-    kernel = re.search(r"kernel:\s*\{name:\s*(\w+)", text)
-    viscosity = re.search(r"viscosity:\s*\{name:\s*(\w+)", text)
-    density = re.search(r"density:\s*\{name:\s*(\w+)", text)
-    d0 = scene_number(text, "d0_m")
-    h_coef = scene_number(text, "h_coef", 0.92)
-    c0_coef = scene_number(text, "c0_coef", 10.0)
+    s = resolved_scene(scene_path, flume)
+    phys = s["physics"]
+    d0 = s["d0_m"]
+    depth = phys["equation_of_state"]["depth_ref_m"] or DEPTH_M   # 0: the still-water depth
+    visc = phys["viscosity"]
     return {
         "d0_m": d0,
-        "end_time_s": scene_number(text, "end_time_s"),
-        "flume_length_m": float(walls.group(1)),
-        "gauges": gauges,
-        "kernel": kernel.group(1) if kernel else "quadratic",
-        "h_m": h_coef * math.sqrt(2) * d0,
-        "c0_m_s": c0_coef * math.sqrt(GRAVITY_M_S2 * DEPTH_M),
-        "viscosity": viscosity.group(1) if viscosity else "sps_viscosity",
-        "alpha": scene_number(text, "alpha", 0.01),
-        "nu_m2_s": scene_number(text, "nu_m2_s", 1e-6),
-        "density": density.group(1) if density else "continuity",
-        "delta": scene_number(text, "delta", 0.1),
-        "cfl": scene_number(text, "cfl", 0.2),
+        "end_time_s": s["end_time_s"],
+        "flume_length_m": s["geometry"]["walls"][0]["points_m"][1][0],   # the floor's far end
+        "gauges": [(p["name"], p["x_m"]) for p in s["probes"] if p["kind"] == "surface_elevation"],
+        "kernel": phys["kernel"]["name"],
+        "h_m": phys["kernel"]["h_coef"] * math.sqrt(2) * d0,
+        "c0_m_s": phys["equation_of_state"]["c0_coef"] * math.sqrt(GRAVITY_M_S2 * depth),
+        "viscosity": visc["name"],
+        "alpha": visc.get("alpha", 0.0),
+        "nu_m2_s": visc.get("nu_m2_s", 0.0),
+        "density": phys["density"]["name"],
+        "delta": phys["density"].get("delta", 0.0),
+        "cfl": phys["time_integrator"]["cfl"],
     }
 
 
@@ -183,8 +173,8 @@ def run_variant(flume, name, runs_dir, threads, time_limit_s):
     return json.load(open(manifest_path)).get("status") if os.path.exists(manifest_path) else "absent"
 
 
-def analyse(name, label, run_dir, scene_path):
-    p = scene_parameters(scene_path)
+def analyse(name, label, run_dir, scene_path, flume=None):
+    p = scene_parameters(scene_path, flume)
     manifest = json.load(open(os.path.join(run_dir, "manifest.json")))
     probes = read_csv(os.path.join(run_dir, "probes.csv"))
     exchange = read_csv(os.path.join(run_dir, "exchange.csv"))
@@ -274,13 +264,9 @@ def vorticity_run(flume, name, runs_dir, threads):
     manifest = os.path.join(out, "manifest.json")
     if os.path.exists(manifest) and json.load(open(manifest)).get("status") == "completed":
         return out
-    text = open(os.path.join(SCENE_DIR, name + ".yaml")).read()
-    text = re.sub(r"^end_time_s:.*$", f"end_time_s: {VORTICITY_END_S}", text, flags=re.M)
-    text = re.sub(r"snapshot_interval_s:.*$", "snapshot_interval_s: 1.0", text, flags=re.M)
-    scene = out + ".yaml"
-    with open(scene, "w") as f:
-        f.write(text)
-    cmd = ["nice", "-n", "5", flume, "run", scene, "--out", out, "--threads", str(threads), "--overwrite"]
+    scene = os.path.join(SCENE_DIR, name + ".yaml")
+    cmd = ["nice", "-n", "5", flume, "run", scene, "--out", out, "--threads", str(threads), "--overwrite",
+           "--set", f"end_time_s={VORTICITY_END_S}", "--set", "output.snapshot_interval_s=1.0"]
     print(f"[wave_decay] {' '.join(cmd)}", file=sys.stderr, flush=True)
     with open(out + ".log", "a") as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)
@@ -429,7 +415,7 @@ def main():
         run_dir = os.path.join(args.runs_dir, name)
         if not os.path.exists(os.path.join(run_dir, "probes.csv")):
             continue
-        results.append(analyse(name, labels[name], run_dir, scene))
+        results.append(analyse(name, labels[name], run_dir, scene, args.flume))
     with open(json_path, "w") as f:
         json.dump(results, f, indent=1)
     plot(results, args.png)
