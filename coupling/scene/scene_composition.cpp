@@ -23,6 +23,13 @@ YAML::Node parse(const std::string& text, const std::string& file) {
   }
 }
 
+// A section whose `name` (the option it chooses) differs from the base's replaces the base's
+// section whole: the base's other keys belong to its option (delta of delta_sph, say).
+bool chooses_another_option(const YAML::Node& base, const YAML::Node& over) {
+  const YAML::Node a = base["name"], b = over["name"];
+  return a && b && a.IsScalar() && b.IsScalar() && a.Scalar() != b.Scalar();
+}
+
 // src's keys over dst's, recording src's file for every key it writes.
 void merge(YAML::Node dst, const YAML::Node& src, const std::string& path, const std::string& file,
            SceneSources& sources) {
@@ -30,7 +37,7 @@ void merge(YAML::Node dst, const YAML::Node& src, const std::string& path, const
     const std::string key = entry.first.as<std::string>();
     const std::string at = join_path(path, key);
     YAML::Node existing = dst[key];
-    if (existing.IsMap() && entry.second.IsMap()) {
+    if (existing.IsMap() && entry.second.IsMap() && !chooses_another_option(existing, entry.second)) {
       merge(existing, entry.second, at, file, sources);
     } else {
       // The file's own key node, so that an error about the key (unknown, say) has its line.

@@ -80,6 +80,16 @@ probes:
   EXPECT_EQ(s.probes[0].name, "q");
 }
 
+// Another option in a section replaces the base's section: alpha belongs to artificial_viscosity.
+TEST_F(SceneComposition, ASectionChoosingAnotherOptionReplacesTheBasesSection) {
+  const std::string variant = write("laminar.yaml", "base: bases/base.yaml\nphysics:\n  viscosity: {name: laminar_viscosity}\n");
+  const Scene s = load_scene(variant);
+  EXPECT_EQ(s.physics.viscosity.name, "laminar_viscosity");
+  EXPECT_EQ(s.physics.kernel.name, "quadratic");   // the other sections still merge
+  const std::string same = write("alpha.yaml", "base: bases/base.yaml\nphysics:\n  viscosity: {name: artificial_viscosity, alpha: 0.05}\n");
+  EXPECT_DOUBLE_EQ(load_scene(same).physics.viscosity.alpha, 0.05);
+}
+
 TEST_F(SceneComposition, SetValuesApplyInOrderOverTheFilesAndCreateMissingMaps) {
   const std::string variant = write("variant.yaml", "base: bases/base.yaml\n");
   const Scene s = load_scene(variant, {parse_setting("physics.kernel.name=wendland_c2"),
