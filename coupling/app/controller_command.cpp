@@ -4,11 +4,13 @@
 //                                chosen communication step), G/K and the ideal gain's magnitude/phase
 //   DIR/controller_measured.csv  |R| measured with a packet in the modal flume surrogate vs predicted
 //   DIR/controller.png           |R| vs kh, and gain magnitude and phase against the ideal
+//   DIR/controller_spectral.json with --jonswap-tp-s: the spectrum-weighted K_r for that sea
 // (wavemaker/absorption_experiment.hpp; plotted by scripts/plot_controller.py with /usr/bin/python3).
 #include "coupling/app/commands.hpp"
 #include "wavemaker/absorption_experiment.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
 #include "wavemaker/reflection_coefficient.hpp"
+#include "wavemaker/wave_spectrum.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -41,6 +43,8 @@ struct ControllerOptions {
   bool skip_surrogate = false;
   std::string out_dir;
   std::string plot_script;
+  double jonswap_tp_s = 0.0;      // > 0: report the spectrum-weighted reflection for this sea
+  double jonswap_gamma = 3.3;
 };
 
 std::vector<double> parse_list(const std::string& text, const char* option) {
@@ -92,6 +96,28 @@ void run_controller(ControllerOptions o) {
                         std::abs(ideal) / k_gain, std::arg(ideal) * 180.0 / std::numbers::pi);
     }
     an.close();
+
+    if (o.jonswap_tp_s > 0.0) {
+      // The design's bulk K_r for a JONSWAP sea (wavemaker::spectrum_weighted_reflection).
+      const wavemaker::SpectralBand band;
+      const double step_s = o.jonswap_tp_s / o.steps_per_period;
+      const auto kr = [&](double step) {
+        return wavemaker::spectrum_weighted_reflection(
+            [&](double f) { return wavemaker::analytic_reflection(ctrl, 2.0 * std::numbers::pi * f, step); },
+            o.jonswap_tp_s, o.jonswap_gamma, band);
+      };
+      const double continuous = kr(0.0), held = kr(step_s);
+      const auto path = std::filesystem::path(o.out_dir) / "controller_spectral.json";
+      std::ofstream js(path);
+      if (!js) throw std::runtime_error("cannot write " + path.string());
+      js << fmt::format("{{\n  \"jonswap_peak_period_s\": {},\n  \"jonswap_gamma\": {},\n  \"band_hz\": [{}, {}],\n"
+                        "  \"step_s\": {},\n  \"K_r_continuous\": {:.8f},\n  \"K_r_with_hold\": {:.8f}\n}}\n",
+                        o.jonswap_tp_s, o.jonswap_gamma, band.lo_over_fp / o.jonswap_tp_s,
+                        band.hi_over_fp / o.jonswap_tp_s, step_s, continuous, held);
+      std::cout << fmt::format("JONSWAP T_p = {} s, gamma = {}: spectrum-weighted K_r {:.5f} (continuous), {:.5f} "
+                               "(with the coupling hold at T_p/{})\n",
+                               o.jonswap_tp_s, o.jonswap_gamma, continuous, held, o.steps_per_period);
+    }
 
     const auto measured_path = std::filesystem::path(o.out_dir) / "controller_measured.csv";
     std::ofstream me(measured_path);
@@ -166,6 +192,12 @@ void register_controller_command(CLI::App& app) {
   sub->add_option("--kh-count", o->kh_count, "kh values measured (default 8)");
   sub->add_option("--modes-per-depth", o->modes_per_depth, "surrogate kappa_max d (default 100; >= 80 for a gauge at the paddle)");
   sub->add_flag("--skip-surrogate", o->skip_surrogate, "analytic curves only");
+  sub->add_option("--jonswap-tp-s", o->jonswap_tp_s,
+                  "also report the design's spectrum-weighted K_r = sqrt(int |R|^2 S df / int S df) for a "
+                  "JONSWAP sea of this peak period over 0.5-3 f_p (DIR/controller_spectral.json)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--jonswap-gamma", o->jonswap_gamma, "JONSWAP peak enhancement (default 3.3)")
+      ->check(CLI::Range(1.0, 10.0));
   sub->add_option("--plot-script", o->plot_script, "path of plot_controller.py (default: ./scripts, beside the executable, the installed share/coflume/scripts, then the source tree's scripts)");
   sub->callback([o]() { run_controller(*o); });
 }

@@ -3,6 +3,7 @@
 // |R| of the shallow-water gain, the surrogate CSV against the packet oracle (docs/theory.md section 6,
 // oracle 6), the PNG written; bad arguments give a message naming the option and a non-zero exit.
 #include "wavemaker/linear_wave_theory.hpp"
+#include "wavemaker/wave_spectrum.hpp"
 
 #include <gtest/gtest.h>
 
@@ -154,6 +155,44 @@ TEST(CliController, SurrogatePacketReflectionMatchesThePrediction) {
     const double c_e = wm::piston_evanescent_sum(omega, kDepth, 400, kG);
     EXPECT_NEAR(a.at("R_continuous")[i], reflection_at_paddle(g1, omega, c0, c_e), 1e-7);
   }
+}
+
+// --jonswap-tp-s: the shallow-water gain's spectrum-weighted K_r for a JONSWAP sea, against the
+// same weighting of the |R| formula above (written in this file, independent of the controller
+// code; the JSON prints 8 decimals). No absorption reflects everything: K_r = 1.
+TEST(CliController, JonswapSpectrumWeightedReflectionMatchesTheFormula) {
+  const fs::path out = fresh_dir("jonswap");
+  const auto r = run_flume("controller --depth-m 0.325 --filter shallow_water_gain --drift none --skip-surrogate "
+                           "--jonswap-tp-s 1.3 --jonswap-gamma 3.3 --out " + out.string(), out / "log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "controller_spectral.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string json = ss.str();
+  const auto value = [&](const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key;
+    return std::stod(json.substr(at + key.size() + 4));
+  };
+  const double K = std::sqrt(kG / kDepth);
+  const double expected = wm::spectrum_weighted_reflection(
+      [&](double f) {
+        const double omega = 2.0 * std::numbers::pi * f;
+        const double kh = wm::wave_number_per_m(omega, kDepth, kG) * kDepth;
+        return reflection_at_paddle(K, omega, wm::piston_height_to_stroke(kh),
+                                    wm::piston_evanescent_sum(omega, kDepth, 400, kG));
+      },
+      1.3, 3.3);
+  EXPECT_NEAR(value("K_r_continuous"), expected, 2e-8);
+  EXPECT_GT(value("K_r_continuous"), 0.0);
+  EXPECT_LT(value("K_r_continuous"), 0.2);   // the shallow-water gain absorbs most of a kh ~ 1 sea
+  const fs::path none = fresh_dir("jonswap_none");
+  ASSERT_EQ(run_flume("controller --depth-m 0.325 --filter none --drift none --skip-surrogate --jonswap-tp-s 1.3 --out " +
+                          none.string(), none / "log").exit_code, 0);
+  std::ifstream in2(none / "controller_spectral.json");
+  std::stringstream s2;
+  s2 << in2.rdbuf();
+  EXPECT_NE(s2.str().find("\"K_r_continuous\": 1.00000000"), std::string::npos) << s2.str();
 }
 
 TEST(CliController, BadArgumentsExitNonZeroWithAMessageNamingTheOption) {
