@@ -45,6 +45,11 @@ void register_check_command(CLI::App& app) {
         return;
       }
       const scene::Scene s = scene::load_scene(*scene_path, scene_settings(*settings));
+      if (s.fluid == "linear") {   // the modal surrogate: nothing to build or time
+        std::cout << run::format_linear_summary(s);
+        set_exit_code(0);
+        return;
+      }
       scene::check_scene_fits(s, scene::memory_limit(*max_memory));
       run::TimingBudget timing;
       if (*no_timing) timing.max_steps = 0;

@@ -4,6 +4,8 @@
 #include "sph/fluid.hpp"
 
 #include <fmt/format.h>
+
+#include <cmath>
 #include <omp.h>
 
 #include <algorithm>
@@ -71,6 +73,24 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   }
   s.estimated_wall_s = particles > 0.0 ? s.estimated_steps * particles / s.assumed_particle_steps_per_s : 0.0;
   return s;
+}
+
+std::string format_linear_summary(const scene::Scene& scene) {
+  const scene::LinearFlumeRequest& l = scene.linear;
+  std::string out;
+  out += fmt::format("scene:          {} ({})\n", scene.name, scene.source_file);
+  out += fmt::format("fluid:          linear (modal flume surrogate): depth {:g} m, length {:g} m, {} modes, "
+                     "end time {:g} s\n", l.depth_m, l.length_m, l.mode_count, scene.end_time_s);
+  out += fmt::format("time step:      at most {:g} s -> at least {:.0f} communication steps\n", l.max_step_s,
+                     std::ceil(scene.end_time_s / l.max_step_s));
+  if (scene.controller) {
+    const auto& c = *scene.controller;
+    out += fmt::format("controller:     generation {}, absorption {}, drift {}\n", c.generation.signal,
+                       c.absorption.filter, c.drift.method);
+  }
+  out += fmt::format("probes:         {}\n", scene.probes.size());
+  for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
+  return out;
 }
 
 std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {

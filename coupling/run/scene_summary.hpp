@@ -36,5 +36,7 @@ struct TimingBudget {
 
 SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudget timing = {});
 std::string format_summary(const scene::Scene& scene, const SceneSummary& summary);
+// `flume check` for a scene whose fluid is the modal linear flume (no particles to build).
+std::string format_linear_summary(const scene::Scene& scene);
 
 }  // namespace coflume::run

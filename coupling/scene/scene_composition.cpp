@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 
 namespace coflume::scene {
@@ -23,11 +24,18 @@ YAML::Node parse(const std::string& text, const std::string& file) {
   }
 }
 
-// A section whose `name` (the option it chooses) differs from the base's replaces the base's
-// section whole: the base's other keys belong to its option (delta of delta_sph, say).
+// The keys with which a section chooses its option in the schema (coupling/scene/scene_schema.cpp:
+// physics sections' `name`, a probe's `kind`, generation's `signal`, drift's and the solver's
+// `method`, absorption's `filter`); the options' other keys apply to that option only.
+constexpr std::array<const char*, 5> kOptionKeys{"name", "kind", "signal", "method", "filter"};
+
+// A section that chooses another option than the base's section replaces it whole: the base's other
+// keys belong to its option (delta of delta_sph, period_s of a regular signal).
 bool chooses_another_option(const YAML::Node& base, const YAML::Node& over) {
-  const YAML::Node a = base["name"], b = over["name"];
-  return a && b && a.IsScalar() && b.IsScalar() && a.Scalar() != b.Scalar();
+  return std::any_of(kOptionKeys.begin(), kOptionKeys.end(), [&](const char* key) {
+    const YAML::Node a = base[key], b = over[key];
+    return a && b && a.IsScalar() && b.IsScalar() && a.Scalar() != b.Scalar();
+  });
 }
 
 // src's keys over dst's, recording src's file for every key it writes.

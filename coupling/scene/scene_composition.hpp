@@ -4,7 +4,8 @@
 //                           that file's scene with this file's keys merged over it, key by key: a
 //                           map merges into the base's map, any other value (a number, a name, a
 //                           list) replaces the base's, and a section that chooses another option
-//                           (another `name`) replaces the base's section whole; a base may have a
+//                           (another name, kind, signal, method or filter) replaces the base's
+//                           section whole; a base may have a
 //                           base (at most 8 deep, no cycle);
 //   --set KEY.PATH=VALUE    (flume run / check, repeatable, in order) sets one key after the files,
 //                           VALUE read as YAML (a number, a name, [a, b], {k: v}); the path names

@@ -195,6 +195,21 @@ TEST(CliController, JonswapSpectrumWeightedReflectionMatchesTheFormula) {
   EXPECT_NE(s2.str().find("\"K_r_continuous\": 1.00000000"), std::string::npos) << s2.str();
 }
 
+// `flume check` on a modal-flume scene (no particles) summarises it instead of building an SPH state;
+// the JONSWAP variant is a base plus its generation.
+TEST(CliController, CheckSummarisesTheLinearFlumeScenes) {
+  for (const char* scene : {"linear.yaml", "linear_jonswap.yaml"}) {
+    const fs::path out = fresh_dir(std::string("check_") + scene);
+    const auto r = run_flume("check " + std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/" + scene, out);
+    EXPECT_EQ(r.exit_code, 0) << scene << "\n" << r.err;
+    std::ifstream in(out / "stdout");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_NE(ss.str().find("modal flume surrogate"), std::string::npos) << ss.str();
+    EXPECT_NE(ss.str().find("100000 communication steps"), std::string::npos) << ss.str();
+  }
+}
+
 TEST(CliController, BadArgumentsExitNonZeroWithAMessageNamingTheOption) {
   struct Case {
     std::string args, expected;
