@@ -38,11 +38,18 @@ bool chooses_another_option(const YAML::Node& base, const YAML::Node& over) {
   });
 }
 
+// A mapping's key as text; a list or mapping used as a key is refused where it stands.
+std::string key_name(const YAML::Node& key, const std::string& path, const std::string& file) {
+  if (!key.IsScalar())
+    throw SceneError(file, line_of(key), path, "expected a key name, got a list or mapping used as a key");
+  return key.Scalar();
+}
+
 // src's keys over dst's, recording src's file for every key it writes.
 void merge(YAML::Node dst, const YAML::Node& src, const std::string& path, const std::string& file,
            SceneSources& sources) {
   for (const auto& entry : src) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_name(entry.first, path, file);
     const std::string at = join_path(path, key);
     YAML::Node existing = dst[key];
     if (existing.IsMap() && entry.second.IsMap() && !chooses_another_option(existing, entry.second)) {
@@ -57,7 +64,7 @@ void merge(YAML::Node dst, const YAML::Node& src, const std::string& path, const
 }
 
 void record_keys(const YAML::Node& root, const std::string& file, SceneSources& sources) {
-  for (const auto& entry : root) sources.record(entry.first.as<std::string>(), file);
+  for (const auto& entry : root) sources.record(key_name(entry.first, "", file), file);
 }
 
 YAML::Node compose_file(const std::string& text, const std::string& file, SceneSources& sources,

@@ -131,6 +131,17 @@ TEST_F(SceneComposition, AnErrorNamesTheFileAndLineWhereTheValueWasWritten) {
   EXPECT_EQ(e.key(), "physics.viscosity.alpha");
 }
 
+// A list used as a mapping key (YAML's `? [a, b]`) is a SceneError with its line, in a scene with
+// or without a base (found by the scene fuzzer: yaml-cpp's conversion threw its own exception).
+TEST_F(SceneComposition, AListUsedAsAKeyIsASceneErrorAtItsLine) {
+  SceneError e = load_error(write("plain_key.yaml", "name: x\n? [a, b]\n: 1\n"));
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(e.expected().find("used as a key"), std::string::npos) << e.expected();
+  e = load_error(write("based_key.yaml", "base: bases/base.yaml\nphysics:\n  ? {a: 1}\n  : 2\n"));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "physics");
+}
+
 TEST_F(SceneComposition, MissingBasesCyclesAndBadSettingsAreRefused) {
   SceneError e = load_error(write("missing.yaml", "name: x\nbase: bases/none.yaml\n"));
   EXPECT_EQ(e.key(), "base");
