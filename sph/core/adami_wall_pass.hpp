@@ -13,6 +13,31 @@
 
 namespace coflume::sph {
 
+// The horizontal velocity of boundary particle j's wall: the paddle's, or 0 for a fixed wall (no
+// wall moves vertically).
+inline double wall_velocity_x(const AdamiWalls& walls, const ParticleStore& ps, std::uint32_t j) {
+  return ps.role[j] == ParticleRole::paddle ? walls.paddle_u_m_s : 0.0;
+}
+
+// Writes boundary particle j's state: pressure p, density rho, P/rho^2, and the velocity mirrored
+// (AdamiWalls::mirrored_velocity) from the fluid's mean (sum_u, sum_v) / sum_w about the wall's
+// velocity (vx, 0); with no fluid in reach (sum_w = 0) the wall's own. The last step of both
+// adami_wall_pass and mdbc_wall_pass (sph/core/mdbc_wall_pass.hpp).
+inline void set_boundary_state(const AdamiWalls& walls, std::uint32_t j, double p, double rho, double sum_w,
+                               double sum_u, double sum_v, double vx, ParticleStore& ps) {
+  const std::size_t nf = ps.fluid_count;
+  ps.p[j] = p;
+  ps.rho[j] = rho;
+  ps.p_over_rho2[j] = p / (rho * rho);
+  if (sum_w > 0.0) {
+    walls.mirrored_velocity(sum_u / sum_w, sum_v / sum_w, vx, 0.0, ps.normal_x[j - nf], ps.normal_z[j - nf],
+                            ps.u[j], ps.w[j]);
+  } else {
+    ps.u[j] = vx;
+    ps.w[j] = 0.0;
+  }
+}
+
 template <class K>
 void adami_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& lists, ParticleStore& ps) {
   const AdamiWalls& walls = *m.adami_walls;
@@ -20,11 +45,9 @@ void adami_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& 
   const std::uint32_t* fs = lists.fluid->start.data();
   const std::uint32_t* bs = lists.boundary->start.data();
   const double support2 = kernel.support_m() * kernel.support_m(), g = walls.gravity_m_s2;
-  const std::size_t nf = ps.fluid_count;
   for_each_particle_by_cell(*lists.split, grid, bs, [&](int col, int row, std::uint32_t j) {
-    const bool paddle = ps.role[j] == ParticleRole::paddle;
-    const double vx = paddle ? walls.paddle_u_m_s : 0.0;   // the wall's own motion (vertical: none)
-    const double ax = paddle ? walls.paddle_a_m_s2 : 0.0;
+    const double vx = wall_velocity_x(walls, ps, j);
+    const double ax = ps.role[j] == ParticleRole::paddle ? walls.paddle_a_m_s2 : 0.0;
     const double xw = ps.x[j], zw = ps.z[j];
     double sum_w = 0.0, sum_pw = 0.0, sum_u = 0.0, sum_v = 0.0;
     for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {
@@ -41,17 +64,7 @@ void adami_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& 
       }
     });
     const double p = AdamiWalls::wall_pressure(sum_pw, sum_w);
-    const double rho = walls.density_of(p);
-    ps.p[j] = p;
-    ps.rho[j] = rho;
-    ps.p_over_rho2[j] = p / (rho * rho);
-    if (sum_w > 0.0) {
-      walls.mirrored_velocity(sum_u / sum_w, sum_v / sum_w, vx, 0.0, ps.normal_x[j - nf],
-                              ps.normal_z[j - nf], ps.u[j], ps.w[j]);
-    } else {
-      ps.u[j] = vx;
-      ps.w[j] = 0.0;
-    }
+    set_boundary_state(walls, j, p, walls.density_of(p), sum_w, sum_u, sum_v, vx, ps);
   });
 }
 

@@ -6,6 +6,7 @@
 // sum belongs to one boundary particle and is taken in cell order, so the result is the same on any
 // thread count.
 
+#include "sph/core/adami_wall_pass.hpp"
 #include "sph/core/rate_evaluation.hpp"
 
 namespace coflume::sph {
@@ -18,10 +19,7 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
   const std::uint32_t* fs = lists.fluid->start.data();
   const std::uint32_t* bs = lists.boundary->start.data();
   const double support2 = kernel.support_m() * kernel.support_m(), rho0 = walls.rho0_kg_m3;
-  const std::size_t nf = ps.fluid_count;
   for_each_particle_by_cell(*lists.split, grid, bs, [&](int, int, std::uint32_t j) {
-    const bool paddle = ps.role[j] == ParticleRole::paddle;
-    const double vx = paddle ? walls.paddle_u_m_s : 0.0;   // the wall's own motion (vertical: none)
     const double ox = mdbc.ghost_dx_by_id[ps.id[j]], oz = mdbc.ghost_dz_by_id[ps.id[j]];
     const double xg = ps.x[j] + ox, zg = ps.z[j] + oz;
     MdbcWalls::Sums sums;
@@ -36,17 +34,8 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
       }
     });
     const double rho = MdbcWalls::boundary_density(sums, -ox, -oz, rho0);
-    const double p = m.eos.pressure_pa(rho);
-    ps.rho[j] = rho;
-    ps.p[j] = p;
-    ps.p_over_rho2[j] = p / (rho * rho);
-    if (sums.a(0, 0) > 0.0) {
-      walls.mirrored_velocity(sums.u / sums.a(0, 0), sums.w / sums.a(0, 0), vx, 0.0, ps.normal_x[j - nf],
-                              ps.normal_z[j - nf], ps.u[j], ps.w[j]);
-    } else {
-      ps.u[j] = vx;
-      ps.w[j] = 0.0;
-    }
+    set_boundary_state(walls, j, m.eos.pressure_pa(rho), rho, sums.a(0, 0), sums.u, sums.w,
+                       wall_velocity_x(walls, ps, j), ps);
   });
 }
 
