@@ -18,7 +18,7 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
   const CellGrid& grid = m.grid;
   const std::uint32_t* fs = lists.fluid->start.data();
   const std::uint32_t* bs = lists.boundary->start.data();
-  const double support2 = kernel.support_m() * kernel.support_m(), rho0 = walls.rho0_kg_m3;
+  const double support2 = kernel.support_m() * kernel.support_m();
   for_each_particle_by_cell(*lists.split, grid, bs, [&](int, int, std::uint32_t j) {
     const double ox = mdbc.ghost_dx_by_id[ps.id[j]], oz = mdbc.ghost_dz_by_id[ps.id[j]];
     const double xg = ps.x[j] + ox, zg = ps.z[j] + oz;
@@ -30,12 +30,14 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
         const double r2 = dx * dx + dz * dz;
         if (r2 >= support2) continue;
         const double f = kernel.grad_factor(r2);              // grad_f W = (r_f - r_g) f
-        sums.add(ps.mass[k], ps.rho[k], ps.u[k], ps.w[k], dx, dz, kernel.w(r2), dx * f, dz * f);
+        sums.add(ps.mass[k], ps.rho[k], ps.p[k], ps.u[k], ps.w[k], dx, dz, kernel.w(r2), dx * f, dz * f);
       }
     });
-    const double rho = MdbcWalls::boundary_density(sums, -ox, -oz, rho0);
-    set_boundary_state(walls, j, m.eos.pressure_pa(rho), rho, sums.a(0, 0), sums.u, sums.w,
-                       wall_velocity_x(walls, ps, j), ps);
+    const double ax = ps.role[j] == ParticleRole::paddle ? walls.paddle_a_m_s2 : 0.0;
+    const MdbcWalls::State b =
+        MdbcWalls::boundary_state(sums, -ox, -oz, -ax, -walls.gravity_m_s2, kernel.support_m(), m.eos, walls);
+    set_boundary_state(walls, j, b.p_pa, b.rho_kg_m3, sums.a(0, 0), sums.u, sums.w, wall_velocity_x(walls, ps, j),
+                       ps);
   });
 }
 

@@ -17,7 +17,15 @@
 // and its pressure from the equation of state. Where A is near-singular, |det A| < 1e-3 (det A is
 // dimensionless, about -1 for a full support: the fluid on one side of the ghost only, a thin sheet),
 // the zeroth-order value rho_b = sum m_f W / sum V_f W stands; with no fluid in the support, rho0.
-// rho_b is kept >= rho0 (p_b >= 0, the wall pushes, never pulls, as adami_walls). The velocity is the
+// rho_b is kept >= rho0 (p_b >= 0, the wall pushes, never pulls, as adami_walls), and its pressure
+// at most the largest fluid pressure in the ghost's support plus the head of gravity and wall
+// acceleration from there to the particle,
+//   p_b <= max(max_f p_f, 0) + rho_max [ max(0, (g - a_w) . (r_b - r_g)) + |g - a_w| 2h ]
+// (pressure_cap), the hydrostatic bound the linear extrapolation meets wherever the fluid's pressure
+// is smooth: the 2h term covers the fluid particle holding the largest pressure being anywhere in the
+// support. The cap acts where the support is a splash, a few scattered particles whose fitted gradient
+// extrapolated over 2 d_b (up to 5 d0 at the deepest layer, and through the corner at a convex
+// vertex) gave boundary pressures of MPa and shot fluid off the LNEC crest corner. The velocity is the
 // fluid's Shepard average at the ghost node, mirrored as adami_walls mirrors it (free or no slip).
 // Unlike adami_walls no hydrostatic or wall-acceleration term enters: the density gradient at the
 // ghost node carries the fluid's pressure gradient, whatever drives it (gravity, the paddle).
@@ -61,11 +69,16 @@ struct MdbcWalls {
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
     double u = 0.0, w = 0.0;   // sum V_f u_f W, sum V_f w_f W
+    double p_max = 0.0;        // max(max_f p_f, 0)
+    double rho_max = 0.0;      // max_f rho_f
 
     // Fluid particle of mass m, density rho and velocity (u, w) at r_f - r_g = (dx, dz), with kernel
     // value wk and gradient (gx, gz) in r_f.
-    void add(double m, double rho, double u_f, double w_f, double dx, double dz, double wk, double gx, double gz) {
+    void add(double m, double rho, double p, double u_f, double w_f, double dx, double dz, double wk, double gx,
+             double gz) {
       const double v = m / rho;
+      p_max = p > p_max ? p : p_max;
+      rho_max = rho > rho_max ? rho : rho_max;
       const double vw = v * wk, vgx = v * gx, vgz = v * gz;
       a(0, 0) += vw;  a(0, 1) += dx * vw;  a(0, 2) += dz * vw;
       a(1, 0) += vgx; a(1, 1) += dx * vgx; a(1, 2) += dz * vgx;
@@ -78,7 +91,7 @@ struct MdbcWalls {
     }
   };
 
-  // rho_b from the sums at its ghost node, (bx, bz) = r_b - r_g.
+  // rho_b from the sums at its ghost node, (bx, bz) = r_b - r_g, before the pressure cap.
   static double boundary_density(const Sums& sums, double bx, double bz, double rho0) {
     if (!(sums.a(0, 0) > 0.0)) return rho0;
     double rho = sums.s(0) / sums.a(0, 0);
@@ -88,6 +101,26 @@ struct MdbcWalls {
       rho = g(0) + bx * g(1) + bz * g(2);
     }
     return std::isfinite(rho) && rho > rho0 ? rho : rho0;
+  }
+
+  // The largest pressure p_b may take (see the header): (bx, bz) = r_b - r_g, (gx, gz) = g - a_w
+  // ((-a_x, -g) for a paddle particle), support_m = 2h.
+  static double pressure_cap(const Sums& sums, double bx, double bz, double gx, double gz, double support_m) {
+    const double head = gx * bx + gz * bz;
+    return sums.p_max + sums.rho_max * ((head > 0.0 ? head : 0.0) + std::hypot(gx, gz) * support_m);
+  }
+
+  // The boundary particle's density and pressure: boundary_density under the pressure cap, for the
+  // equation of state eos (p from rho) and its inverse walls.density_of.
+  struct State {
+    double rho_kg_m3, p_pa;
+  };
+  template <class Eos>
+  static State boundary_state(const Sums& sums, double bx, double bz, double gx, double gz, double support_m,
+                              const Eos& eos, const AdamiWalls& walls) {
+    const double rho = boundary_density(sums, bx, bz, walls.rho0_kg_m3), p = eos.pressure_pa(rho);
+    const double cap = pressure_cap(sums, bx, bz, gx, gz, support_m);
+    return p > cap ? State{walls.density_of(cap), cap} : State{rho, p};
   }
 };
 

@@ -84,7 +84,7 @@ void expect_linear_field_exact(const K& kernel) {
         if (r2 >= support * support) continue;
         const double rho = rho_at(x, z), mass = rho0 * kD0_m * kD0_m;
         const double f = kernel.grad_factor(r2);
-        sums.add(mass, rho, 0.0, 0.0, dx, dz, kernel.w(r2), dx * f, dz * f);
+        sums.add(mass, rho, 0.0, 0.0, 0.0, dx, dz, kernel.w(r2), dx * f, dz * f);
       }
     }
     ASSERT_GE(std::abs(sums.a.determinant()), MdbcWalls::kDeterminantLimit);
@@ -103,12 +103,84 @@ TEST(MdbcWalls, FirstOrderInterpolationExtrapolatesALinearDensityFieldExactly) {
   expect_linear_field_exact(QuadraticKernel(h));
 }
 
+// The sums over a lattice of fluid particles above the wall z = 0 (z > 0 only) at the ghost node
+// (xg, zg), the fluid's density and pressure given by rho_of(x, z) and the Tait equation of state.
+template <class K, class Rho>
+MdbcWalls::Sums lattice_sums(const K& kernel, const TaitEquationOfState& eos, double xg, double zg, Rho rho_of) {
+  const double support = kernel.support_m();
+  MdbcWalls::Sums sums;
+  for (int i = -8; i <= 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const double x = (i + 0.5) * kD0_m, z = (j + 0.5) * kD0_m;
+      const double dx = x - xg, dz = z - zg, r2 = dx * dx + dz * dz;
+      if (r2 >= support * support) continue;
+      const double rho = rho_of(x, z), f = kernel.grad_factor(r2);
+      sums.add(1000.0 * kD0_m * kD0_m, rho, eos.pressure_pa(rho), 0.0, 0.0, dx, dz, kernel.w(r2), dx * f, dz * f);
+    }
+  }
+  return sums;
+}
+
+AdamiWalls tait_walls(const TaitEquationOfState& eos) {
+  AdamiWalls walls;
+  walls.rho0_kg_m3 = eos.rho0_kg_m3;
+  walls.b_pa = eos.b_pa;
+  walls.gamma = 7.0;
+  return walls;
+}
+
+// Still water 0.3 m deep (rho the Tait inverse of rho0 g (H - z)): the pressure cap stays above the
+// linear extrapolation at every layer depth, so mDBC's hydrostatic wall pressure is untouched.
+TEST(MdbcWalls, PressureCapLeavesAHydrostaticWallUntouched) {
+  const double g = 9.81, depth = 0.3, h = 1.3 * std::sqrt(2.0) * kD0_m;
+  const TaitEquationOfState eos(1000.0, 7.0, 10.0 * std::sqrt(g * depth));
+  const AdamiWalls walls = tait_walls(eos);
+  const QuadraticKernel kernel(h);
+  for (double depth_in_d0 : {0.5, 1.5, 2.5}) {
+    const double zg = depth_in_d0 * kD0_m;
+    const MdbcWalls::Sums sums = lattice_sums(kernel, eos, 0.0, zg, [&](double, double z) {
+      return walls.density_of(1000.0 * g * (depth - z));
+    });
+    const double linear = MdbcWalls::boundary_density(sums, 0.0, -2.0 * zg, 1000.0);
+    const MdbcWalls::State b = MdbcWalls::boundary_state(sums, 0.0, -2.0 * zg, 0.0, -g, kernel.support_m(), eos, walls);
+    EXPECT_EQ(b.rho_kg_m3, linear) << "layer at " << depth_in_d0 << " d0";
+    EXPECT_LT(b.p_pa, MdbcWalls::pressure_cap(sums, 0.0, -2.0 * zg, 0.0, -g, kernel.support_m()));
+  }
+}
+
+// A splash: the support of a deep layer's ghost holds fluid whose density climbs 30 % over 5 d0
+// towards the wall (a steep, scattered gradient, not a pressure field the fluid carries). The linear
+// extrapolation over 2 d_b = 5 d0 would give the boundary particle a pressure many times the largest
+// in the support; the cap holds it at that pressure plus the head of gravity over the extrapolation
+// and the support, and the density is the equation of state's for it.
+TEST(MdbcWalls, PressureCapHoldsASplashToTheHeadOfItsLargestPressure) {
+  const double g = 9.81, h = 1.3 * std::sqrt(2.0) * kD0_m, zg = 2.5 * kD0_m;
+  const TaitEquationOfState eos(1000.0, 7.0, 20.0);
+  const AdamiWalls walls = tait_walls(eos);
+  const QuadraticKernel kernel(h);
+  const auto rho_of = [&](double, double z) { return 1000.0 + 300.0 * (zg - z) / (5.0 * kD0_m); };
+  const MdbcWalls::Sums sums = lattice_sums(kernel, eos, 0.0, zg, rho_of);
+  const double uncapped = eos.pressure_pa(MdbcWalls::boundary_density(sums, 0.0, -2.0 * zg, 1000.0));
+  double p_max = 0.0, rho_max = 0.0;
+  for (double z = 0.5 * kD0_m; z < zg + kernel.support_m(); z += kD0_m) {
+    if (zg - z < kernel.support_m()) {
+      p_max = std::max(p_max, eos.pressure_pa(rho_of(0.0, z)));
+      rho_max = std::max(rho_max, rho_of(0.0, z));
+    }
+  }
+  const double bound = p_max + rho_max * g * (2.0 * zg + kernel.support_m());
+  ASSERT_GT(uncapped, 3.0 * bound);   // the case the cap is for
+  const MdbcWalls::State b = MdbcWalls::boundary_state(sums, 0.0, -2.0 * zg, 0.0, -g, kernel.support_m(), eos, walls);
+  EXPECT_NEAR(b.p_pa, bound, 1e-9 * bound);
+  EXPECT_NEAR(eos.pressure_pa(b.rho_kg_m3), b.p_pa, 1e-9 * bound);
+}
+
 // No fluid in the support: rho0; a density below rho0 (tension) is held at rho0.
 TEST(MdbcWalls, DryGhostTakesRestDensityAndTensionIsCut) {
   MdbcWalls::Sums dry;
   EXPECT_EQ(MdbcWalls::boundary_density(dry, 0.0, -0.01, 1000.0), 1000.0);
   MdbcWalls::Sums thin;   // one particle: singular A, zeroth order, 990 < rho0
-  thin.add(0.1, 990.0, 0.0, 0.0, 0.0, 0.001, 2.0, 0.0, -10.0);
+  thin.add(0.1, 990.0, 0.0, 0.0, 0.0, 0.0, 0.001, 2.0, 0.0, -10.0);
   EXPECT_EQ(MdbcWalls::boundary_density(thin, 0.0, -0.01, 1000.0), 1000.0);
 }
 

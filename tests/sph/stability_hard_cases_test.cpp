@@ -230,20 +230,22 @@ TEST(StabilityHardCases, AdamiWallsHoldTheDamBreakAndTheOvertoppingJetWithoutTri
   EXPECT_LT(energy(jet.end), energy(jet.start));
 }
 
-// mdbc_walls (sph/physics/mdbc_walls.hpp) on the same layers, with the same physics, hold the dam
-// break. Not the overtopping jet: in the sanitized build (other rounding) it trips the density
-// monitor at t = 0.60 s, a particle under the box floor's level shot up at 9.9 m/s with
-// rho = 0.79 rho0 (the Release build happened to pass); the LNEC case at H/d0 = 20 stops the same way
-// at the crest corner (docs/lnec_breakwater.md). An open problem of these walls, not tested as held.
+// mdbc_walls (sph/physics/mdbc_walls.hpp) on the same layers, with the same physics, hold both flows.
+// Without the pressure cap on the boundary particles (MdbcWalls::pressure_cap) the jet tripped the
+// density monitor at t = 0.60 s in the sanitized build: a particle in the box shot up at 9.9 m/s,
+// rho = 0.79 rho0, thrown by a boundary particle whose ghost's support was a splash.
 void use_mdbc_walls_and_delta_sph(PhysicsConfig& p) {
   use_adami_walls_and_delta_sph(p);
   p.walls.name = "mdbc_walls";
 }
 
-TEST(StabilityHardCases, MdbcWallsHoldTheDamBreakWithoutTrip) {
+TEST(StabilityHardCases, MdbcWallsHoldTheDamBreakAndTheOvertoppingJetWithoutTrip) {
   const RunSummary dam = run(dam_break_wall(use_mdbc_walls_and_delta_sph), 1.2, nullptr);
   expect_stable(dam, 1.2);
   EXPECT_LT(energy(dam.end), energy(dam.start));
+  const RunSummary jet = run(overtopping_jet(use_mdbc_walls_and_delta_sph), 0.9, nullptr);
+  expect_stable(jet, 0.9);
+  EXPECT_LT(energy(jet.end), energy(jet.start));
 }
 
 TEST(StabilityHardCases, SteepWavePlungesOnTheBeachWithoutTrip) {
