@@ -1,62 +1,19 @@
-# sph_kgc.yaml with the physics that meets the still-water 2 % target (docs/physics.md): dynamic
-# boundary particles (3 layers), the kernel gradient correction and delta-SPH with its hydrostatic
-# correction; the PI loop critically damped (zeta 1: 4.8 % of S in the surrogate, linear.yaml).
-# Semi-infinite flume in SPH at coarse resolution (H/d0 = 10): the same paddle, controller and
-# wave as linear.yaml, a vertical wall 6 m from the paddle. The reflection is back at the paddle
-# after about 10 s (group velocity 1.2 m/s); 36 s cover 20 periods after that.
+# sph_kgc.yaml with the physics that meets the still-water 2 % target (docs/physics.md): dynamic boundary
+# particles (3 layers) and delta-SPH's hydrostatic correction; the PI drift loop critically damped.
+base: sph_kgc.yaml
 name: semi_infinite_flume_sph_dynamic_corrected
 description: >
   SPH, depth 0.325 m, vertical wall at 6 m, regular waves T = 1.3 s, H = 0.10 m, d0 = 0.01 m,
   absorbing piston (rational_fit order 1, gauge 0.06 m), critically damped PI drift loop at omega/7.5
   folded into the absorption at T = 1.3 s; dynamic boundary, gradient and hydrostatic corrections.
-end_time_s: 36.0
-d0_m: 0.01
-still_water_level_m: 0.325
-domain: {x_min_m: -0.3, x_max_m: 6.1, z_min_m: -0.05, z_max_m: 0.8}
-geometry:
-  walls:
-    - name: flume
-      points_m: [[-0.25, 0.0], [6.0, 0.0], [6.0, 0.75]]
-  paddle: {rest_x_m: 0.0, z_bottom_m: 0.0, z_top_m: 0.75}
-  fills:
-    - name: water
-      polygon_m: [[0.0, 0.0], [6.0, 0.0], [6.0, 0.75], [0.0, 0.75]]
-      level_m: 0.325
-  lattice_origin_m: [0.0, 0.0]
 physics:
-  # The built lattice settles next to the paddle in the first half second (the paddle gauge read
-  # 3-5 mm low); the run starts after 1 s of settling and the gauge is tared then (README).
-  settle_s: 1.0
-  # With max_particles_in_walls 0 (the default) the seed's wall terms (walls.strength: seed) stopped
-  # the run at t = 7.82 s (a particle behind the moving paddle near the surface); the hardened walls
-  # (the default) at 22.05 s (a particle sliding down the far wall, on its line). Up to 5 tolerated.
-  # (sph_wendland.yaml: with 5 it stopped at t = 35.24 s); 10 are tolerated.
-  monitors: {max_particles_in_walls: 10}
-  # With dynamic_boundary (3 layers) a fluid particle squeezed between the floor particles at the
-  # paddle toe tripped the in_walls monitor at t = 6.58 s.
-  # The seed's kernel with the gradient correction: a quarter of its uncorrected wave decay
-  # (docs/wave_decay.md, kgc_cfl04).
-  kernel: {name: quadratic, h_coef: 0.92, gradient_correction: true}
+  # Dynamic boundary particles, 3 layers (the still-water recipe). With dynamic_boundary (3 layers)
+  # and no particle tolerated in a wall, a fluid particle squeezed between the floor particles at
+  # the paddle toe tripped the in_walls monitor at t = 6.58 s (sph.yaml); 10 are tolerated here
+  # (sph_wendland.yaml).
   walls: {name: dynamic_boundary, layers: 3}
-  time_integrator: {name: predictor_corrector, cfl: 0.4}
-  viscosity: {name: artificial_viscosity, alpha: 0.01}
-  density: {name: delta_sph, delta: 0.1, hydrostatic_correction: true}
+  # delta-SPH with its hydrostatic correction (the still-water recipe, docs/physics.md).
+  density: {hydrostatic_correction: true}
 controller:
-  # 0.06 m as in sph_wendland.yaml (outside its support 2h = 0.045 m; here 2h = 0.026 m; at 0.04 m the gauge read
-  # +1.5..+3.7 mm high in waves and the paddle drifted 61 mm).
-  gauge_distance_m: 0.06
-  generation: {signal: regular, period_s: 1.3, height_m: 0.10, ramp_duration_s: 5.2}
-  absorption: {filter: rational_fit, compensate_gauge_distance: true}
-  # PI at omega/7.5 with the fold (wavemaker.md section 3): |R| at T unchanged, a gauge bias moves the
-  # paddle about 6.7 times less than at omega/50; 9.75 s keeps clear of the first seiche (6.8 s).
-  drift: {method: pi_position_loop, corner_period_s: 9.75, damping_ratio: 1.0, fold_period_s: 1.3}
-  limits: {max_displacement_m: 0.25}
-probes:
-  - {name: eta_paddle, kind: paddle_surface_elevation, offset_m: 0.06}
-  - {name: G1, kind: surface_elevation, x_m: 2.5}
-  - {name: G2, kind: surface_elevation, x_m: 2.9}
-  - {name: G3, kind: surface_elevation, x_m: 3.3}
-output:
-  probe_interval_s: 0.01
-  snapshot_interval_s: 1.0
-  checkpoint_wall_interval_s: 300.0   # resume with: flume run --resume RUN_DIR
+  # Critically damped: zeta 1 gives 4.8 % of S in the surrogate (linear.yaml).
+  drift: {damping_ratio: 1.0}
