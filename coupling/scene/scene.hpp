@@ -108,8 +108,9 @@ ResolvedValue resolved_scene(const std::string& path, const std::vector<SceneSet
 // shows it as null).
 std::string resolved_scene_yaml(const ResolvedValue& resolved);
 
-// The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override (VALUE read as
-// a YAML scalar: 1.5, 10, false), for `flume run --resume DIR --monitor KEY=VALUE`. The text itself
+// The scene loaded from yaml_text with physics.monitors.KEY = VALUE for each override, applied as the
+// scene setting physics.monitors.KEY=VALUE of `--set` (VALUE read as YAML: 1.5, 10, false), for
+// `flume run --resume DIR --monitor KEY=VALUE`. The text itself
 // is loaded and validated first; an override that is not a monitor key or is out of its bounds is a
 // SceneError with file "--monitor" naming the key and what was expected. The monitors only check
 // the state, so the run's results do not depend on them (until one trips).

@@ -251,15 +251,13 @@ Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::str
                                     const std::vector<std::pair<std::string, std::string>>& overrides) {
   Scene scene = load_scene_text(yaml_text, file_label);  // the text's own errors, with its lines
   if (overrides.empty()) return scene;
-  YAML::Node root = YAML::Load(yaml_text);
-  // A key that is not a monitor's is refused by the load below as an unknown key.
-  for (const auto& [key, value] : overrides) root["physics"]["monitors"][key] = YAML::Load(value);
-  YAML::Emitter out;
-  out << root;
+  // Each override is a --set of physics.monitors.KEY; a key that is not a monitor's is refused as an
+  // unknown key. The text loaded above, so what fails now is an override: it is named as one.
+  std::vector<SceneSetting> settings;
+  for (const auto& [key, value] : overrides) settings.push_back({"physics.monitors." + key, value});
   try {
-    return load_scene_text(out.c_str(), file_label);
+    return load_scene_text(yaml_text, file_label, settings);
   } catch (const SceneError& e) {
-    // The text loaded above, so what fails now is an override; the edited text's lines mean nothing.
     throw SceneError("--monitor", 0, e.key(), e.expected());
   }
 }
