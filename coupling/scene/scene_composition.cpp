@@ -26,7 +26,10 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 
 // The keys with which a section chooses its option in the schema (coupling/scene/scene_schema.cpp:
 // physics sections' `name`, a probe's `kind`, generation's `signal`, drift's and the solver's
-// `method`, absorption's `filter`); the options' other keys apply to that option only.
+// `method`, absorption's `filter`); the options' other keys apply to that option only. Not every
+// selector of the schema (Section::selector): physics' `pair_arithmetic`, coupling's
+// `communication_step` and the scene's own `fluid` choose a mode, not an option whose keys are its
+// own, and a variant changing one of them keeps the rest of its section.
 constexpr std::array<const char*, 5> kOptionKeys{"name", "kind", "signal", "method", "filter"};
 
 // A section that chooses another option than the base's section replaces it whole: the base's other
