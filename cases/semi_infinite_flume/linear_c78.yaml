@@ -1,5 +1,5 @@
 # linear.yaml with the PI drift corner at 7.8 s (omega/6) instead of 9.75 s (omega/7.5): the loop of the
-# SPH scenes sph_repulsive_corrected_h13_node_ramp_c78.yaml and _ramp26_c78.yaml, in the surrogate.
+# SPH acceptance scene sph_repulsive_corrected_h13_node_ramp26_c78.yaml, in the surrogate.
 base: linear.yaml
 name: semi_infinite_flume_linear_c78
 description: >
