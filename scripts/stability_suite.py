@@ -3,18 +3,22 @@
 
 usage: scripts/stability_suite.py [--flume build/flume] [--out-root runs/stability]
                                   [--threads 2] [--only NAME ...] [--d0-m D ...] [--plot-only]
+                                  [--set KEY.PATH=VALUE ...] [--suffix S] [--img-dir docs/img]
                                   [--plot-run NAME=RUN_DIR ...]
 
-For each scene (with --d0-m, for each scene and spacing: a copy of the scene with its top-level
-`d0_m:` line set, OUT_ROOT/NAME_d0_D.yaml, run as NAME_d0_D):
-`flume run SCENE --out OUT_ROOT/NAME --overwrite --quiet`, then reads
+For each scene (with --d0-m, for each scene and spacing, run as NAME_d0_D with `--set d0_m=D`):
+`flume run SCENE --out OUT_ROOT/NAME --overwrite --quiet [--set ...]`, then reads
 OUT_ROOT/NAME/diagnostics.csv (and exchange.csv when the scene has a controller) and writes
-docs/img/stability_NAME.png with four panels: mechanical energy E_kin + E_pot relative to its
+IMG_DIR/stability_NAME.png with four panels: mechanical energy E_kin + E_pot relative to its
 initial value, fluid mass relative to the initial one, the density range rho_min..rho_max / rho0,
 and the paddle position X(t) (none without a controller). Prints one summary line per scene (wall
 time, final t, energy change, mass change, density range, lost and in-wall particles) for
 docs/stability.md. A run that stops early (monitor trip, exit code != 0) is reported with its exit
 code and the last lines of its output, and its plot covers what it wrote.
+
+--set passes scene settings to every run (e.g. physics.walls.name=mdbc_walls, the suite with another
+wall model); --suffix appends S to every run and plot name (NAME_d0_DS), so that such a sweep does not
+overwrite the shipped plots.
 
 --plot-run NAME=RUN_DIR plots a run made elsewhere (e.g. the long semi-infinite flume run of
 cases/semi_infinite_flume/sph.yaml) the same way into docs/img/stability_NAME.png, and runs nothing.
@@ -33,7 +37,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import scene_with_d0  # noqa: E402
 
 RHO0_KG_M3 = 1000.0   # the scenes' reference density (equation_of_state default)
 
@@ -143,37 +146,40 @@ def main():
     ap.add_argument("--d0-m", type=float, nargs="*", default=None,
                     help="run each scene at these particle spacings (scene copies in OUT_ROOT, runs and "
                          "plots named NAME_d0_D)")
+    ap.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY.PATH=VALUE",
+                    help="a scene setting passed to every `flume run` (repeatable)")
+    ap.add_argument("--suffix", default="", help="appended to every run and plot name")
+    ap.add_argument("--img-dir", default=os.path.join(root, "docs", "img"), help="where the plots go")
     ap.add_argument("--plot-run", nargs="*", default=None, metavar="NAME=RUN_DIR",
                     help="plot these run folders (any scene) and run nothing")
     a = ap.parse_args()
     if a.plot_run:
-        return plot_runs(a.plot_run, os.path.join(root, "docs", "img"))
+        return plot_runs(a.plot_run, a.img_dir)
     scenes = sorted(glob.glob(os.path.join(root, "cases", "stability", "*.yaml")))
     if a.only:
         scenes = [s for s in scenes if os.path.splitext(os.path.basename(s))[0] in a.only]
     if not scenes:
         sys.exit("no scene selected")
-    img = os.path.join(root, "docs", "img")
+    img = a.img_dir
     os.makedirs(img, exist_ok=True)
     failed = 0
     jobs = []
     for scene in scenes:
         stem = os.path.splitext(os.path.basename(scene))[0]
         if not a.d0_m:
-            jobs.append((stem, scene))
+            jobs.append((stem + a.suffix, scene, []))
             continue
         for d0 in a.d0_m:
-            os.makedirs(a.out_root, exist_ok=True)
-            copy = os.path.join(a.out_root, f"{stem}_d0_{d0:g}.yaml")
-            scene_with_d0(scene, d0, copy)
-            jobs.append((f"{stem}_d0_{d0:g}", copy))
-    for name, scene in jobs:
+            jobs.append((f"{stem}_d0_{d0:g}{a.suffix}", scene, [f"d0_m={d0!r}"]))
+    for name, scene, d0_setting in jobs:
         run_dir = os.path.join(a.out_root, name)
         wall_s, rc, tail = 0.0, 0, ""
         if not a.plot_only:
             os.makedirs(a.out_root, exist_ok=True)
             cmd = [a.flume, "run", scene, "--out", run_dir, "--overwrite", "--quiet",
                    "--threads", str(a.threads)]
+            for setting in d0_setting + a.settings:
+                cmd += ["--set", setting]
             t0 = time.monotonic()
             proc = subprocess.run(cmd, capture_output=True, text=True)
             wall_s = time.monotonic() - t0
