@@ -94,6 +94,9 @@ struct WallModel {
   // velocity mirrored: the viscous term holds the fluid at the wall's velocity; with artificial
   // viscosity that is a wall friction of nu = alpha h c0 / 8, far above water's).
   std::string slip = "free_slip";
+  // adami_walls and mdbc_walls only: delta-SPH's density diffusion takes the boundary particles as
+  // neighbours of the fluid (true, the default) or runs between fluid particles only (false).
+  bool delta_sph_across_wall = true;
   // repulsive_walls only: "seed" (Monaghan & Kos / SPHysics eps terms) or "hardened" (a surface
   // floor that holds a lone particle against gravity, and an approach term scaled by c_ref with a
   // cap of 3), sph/physics/repulsive_walls.hpp.

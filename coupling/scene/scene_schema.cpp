@@ -178,6 +178,11 @@ Section<sph::PhysicsConfig> physics_section() {
                 "the fluid at the wall's velocity (with artificial viscosity a wall friction of "
                 "nu = alpha h c0 / 8)",
                 {"adami_walls", "mdbc_walls"})
+          .flag("delta_sph_across_wall", &sph::WallModel::delta_sph_across_wall, true,
+                "delta-SPH's density diffusion takes the boundary particles as the fluid's neighbours (their "
+                "density is the fluid's extrapolated to them); false: between fluid particles only, which holds "
+                "mdbc_walls in splashes (docs/stability.md)",
+                {"adami_walls", "mdbc_walls"})
           .text("strength", &sph::WallModel::strength, "hardened",
                 "seed: the eps terms of Monaghan & Kos / SPHysics; hardened: a surface floor that holds a "
                 "lone particle against gravity and an approach term scaled by c_ref, capped at 3 "

@@ -61,14 +61,14 @@ struct PassContext {
   double support, support2;
   bool boundary_in_sums;      // the boundary particles take part in the sums (RateModel::boundary_in_sums)
   bool boundary_continuity;   // and gather a continuity sum of their own (dynamic boundaries)
-  bool boundary_in_delta;     // and take part in delta-SPH's diffusion (Adami walls, mDBC)
+  bool boundary_in_delta;     // and take part in delta-SPH's diffusion (Adami walls, mDBC; walls.delta_sph_across_wall)
 
   PassContext(const RateModel& model, const K& k, const NeighbourLists& lists, ParticleStore& p)
       : m(model), kernel(k), f(pair_fields(p)), ps(p), fs(lists.fluid->start.data()),
         bs(lists.boundary->start.data()), support(k.support_m()),
         support2(k.support_m() * k.support_m()), boundary_in_sums(model.boundary_in_sums()),
         boundary_continuity(model.dynamic_boundary.has_value()),
-        boundary_in_delta(model.adami_walls.has_value()) {}
+        boundary_in_delta(model.adami_walls && model.adami_walls->delta_sph_across_wall) {}
 };
 
 // Density pass, one gatherer column: continuity for fluid (and dynamic boundary) particles; SPS

@@ -57,6 +57,8 @@ struct AdamiWalls {
   double paddle_a_m_s2 = 0.0;
   double guard_range_m = 0.0;         // r0 = kGuardRangeInD0 d0
   double guard_energy_m2_s2 = 0.0;    // e = kGuardEnergyInC0Squared c0^2
+  // delta-SPH's diffusion between fluid and boundary particles (walls.delta_sph_across_wall).
+  bool delta_sph_across_wall = true;
 
   static constexpr double kGuardRangeInD0 = 0.75;
   static constexpr double kGuardEnergyInC0Squared = 0.01;

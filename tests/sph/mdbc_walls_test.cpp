@@ -175,6 +175,41 @@ TEST(MdbcWalls, PressureCapHoldsASplashToTheHeadOfItsLargestPressure) {
   EXPECT_NEAR(eos.pressure_pa(b.rho_kg_m3), b.p_pa, 1e-9 * bound);
 }
 
+// walls.delta_sph_across_wall false takes the boundary particles out of delta-SPH's diffusion and
+// changes nothing else: one step of the built tank (its density varies with depth, so diffusion
+// across the floor is not zero) with and without, compared particle by particle. Fluid particles
+// farther than twice the support from every boundary particle (the predictor-corrector's second
+// evaluation reaches one support further) keep the same density to the bit; some near the walls
+// must differ.
+TEST(MdbcWalls, DeltaSphAcrossTheWallSwitchActsOnlyThroughBoundaryNeighbours) {
+  PhysicsConfig across = mdbc_physics(), fluid_only = mdbc_physics();
+  fluid_only.walls.delta_sph_across_wall = false;
+  Fluid a(test::built_paddle_tank(across, kD0_m, kLevel_m)), b(test::built_paddle_tank(fluid_only, kD0_m, kLevel_m));
+  a.step(1e-4);
+  b.step(1e-4);
+  const ParticleView va = a.particles(), vb = b.particles();
+  ASSERT_EQ(va.x.size(), vb.x.size());
+  const double reach = 2.0 * 2.0 * a.smoothing_length_m();
+  std::vector<std::size_t> b_of_id(vb.id.size());
+  for (std::size_t k = 0; k < vb.id.size(); ++k) b_of_id[vb.id[k]] = k;
+  int far = 0, near_differ = 0;
+  for (std::size_t i = 0; i < va.x.size(); ++i) {
+    if (va.role[i] != ParticleRole::fluid) continue;
+    double nearest = 1e9;
+    for (std::size_t j = 0; j < va.x.size(); ++j)
+      if (va.role[j] != ParticleRole::fluid) nearest = std::min(nearest, std::hypot(va.x[j] - va.x[i], va.z[j] - va.z[i]));
+    const double rho_b = vb.rho[b_of_id[va.id[i]]];
+    if (nearest > reach) {
+      EXPECT_EQ(va.rho[i], rho_b) << "fluid particle " << va.id[i] << " far from every wall";
+      ++far;
+    } else if (va.rho[i] != rho_b) {
+      ++near_differ;
+    }
+  }
+  EXPECT_GT(far, 50);
+  EXPECT_GT(near_differ, 20);
+}
+
 // No fluid in the support: rho0; a density below rho0 (tension) is held at rho0.
 TEST(MdbcWalls, DryGhostTakesRestDensityAndTensionIsCut) {
   MdbcWalls::Sums dry;
