@@ -199,6 +199,10 @@ std::size_t Fluid::memory_bytes() const {
   add(s.boundary_cells.start);
   add(s.scratch.permutation);
   add(s.scratch.cursor);
+  if (s.model.mdbc_walls) {   // mDBC's ghost offsets, by particle id
+    add(s.model.mdbc_walls->ghost_dx_by_id);
+    add(s.model.mdbc_walls->ghost_dz_by_id);
+  }
   return bytes;
 }
 
