@@ -180,8 +180,8 @@ Section<sph::PhysicsConfig> physics_section() {
                 {"adami_walls", "mdbc_walls"})
           .flag("delta_sph_across_wall", &sph::WallModel::delta_sph_across_wall, true,
                 "delta-SPH's density diffusion takes the boundary particles as the fluid's neighbours (their "
-                "density is the fluid's extrapolated to them); false: between fluid particles only, which holds "
-                "mdbc_walls in splashes (docs/stability.md)",
+                "density is the fluid's extrapolated to them); false: between fluid particles only, which held the "
+                "stability suite's overtopping jet with mdbc_walls but not the LNEC case (docs/stability.md)",
                 {"adami_walls", "mdbc_walls"})
           .text("strength", &sph::WallModel::strength, "hardened",
                 "seed: the eps terms of Monaghan & Kos / SPHysics; hardened: a surface floor that holds a "
