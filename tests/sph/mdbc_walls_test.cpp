@@ -64,45 +64,6 @@ TEST(MdbcWalls, GhostNodesMirrorTheBoundaryParticlesAcrossTheWallLine) {
   EXPECT_GT(paddle, 80);
 }
 
-// A lattice of fluid particles above a wall z = 0 (the half-plane z > 0 only, as at a ghost node near
-// the wall) with rho = rho0 (1 + 0.03 x - 5 z) (x, z in m): the extrapolated density at points behind the
-// wall must be the linear field's value to round-off, for both a kernel with a smooth gradient and
-// one with a kink, and for ghost nodes at 0.5, 1.5 and 2.5 d0.
-template <class K>
-void expect_linear_field_exact(const K& kernel) {
-  const double rho0 = 1000.0, support = kernel.support_m();
-  const auto rho_at = [&](double x, double z) { return rho0 * (1.0 + 0.03 * x - 5.0 * z); };
-  double worst = 0.0;
-  for (double depth_in_d0 : {0.5, 1.5, 2.5}) {
-    const double xg = 0.013, zg = depth_in_d0 * kD0_m;   // ghost node; the boundary particle mirrors it
-    const double xb = xg, zb = -zg;
-    MdbcWalls::Sums sums;
-    for (int i = -8; i <= 8; ++i) {
-      for (int j = 0; j < 8; ++j) {
-        const double x = (i + 0.5) * kD0_m, z = (j + 0.5) * kD0_m;
-        const double dx = x - xg, dz = z - zg, r2 = dx * dx + dz * dz;
-        if (r2 >= support * support) continue;
-        const double rho = rho_at(x, z), mass = rho0 * kD0_m * kD0_m;
-        const double f = kernel.grad_factor(r2);
-        sums.add(mass, rho, 0.0, 0.0, 0.0, dx, dz, kernel.w(r2), dx * f, dz * f);
-      }
-    }
-    ASSERT_GE(std::abs(sums.a.determinant()), MdbcWalls::kDeterminantLimit);
-    const double got = MdbcWalls::boundary_density(sums, xb - xg, zb - zg, rho0);
-    worst = std::max(worst, std::abs(got - rho_at(xb, zb)) / rho0);
-    // Shepard's zeroth order alone would miss by the gradient times the distance: far above round-off.
-    EXPECT_GT(std::abs(sums.s(0) / sums.a(0, 0) - rho_at(xb, zb)) / rho0, 1e-3);
-  }
-  std::printf("[mdbc linear field] worst relative density error %.2e\n", worst);
-  EXPECT_LT(worst, 1e-12);
-}
-
-TEST(MdbcWalls, FirstOrderInterpolationExtrapolatesALinearDensityFieldExactly) {
-  const double h = 1.3 * std::sqrt(2.0) * kD0_m;
-  expect_linear_field_exact(WendlandC2Kernel(h));
-  expect_linear_field_exact(QuadraticKernel(h));
-}
-
 // The sums over a lattice of fluid particles above the wall z = 0 (z > 0 only) at the ghost node
 // (xg, zg), the fluid's density and pressure given by rho_of(x, z) and the Tait equation of state.
 template <class K, class Rho>
@@ -119,6 +80,36 @@ MdbcWalls::Sums lattice_sums(const K& kernel, const TaitEquationOfState& eos, do
     }
   }
   return sums;
+}
+
+// A lattice of fluid particles above a wall z = 0 (the half-plane z > 0 only, as at a ghost node near
+// the wall) with rho = rho0 (1 + 0.03 x - 5 z) (x, z in m): the extrapolated density at points behind the
+// wall must be the linear field's value to round-off, for both a kernel with a smooth gradient and
+// one with a kink, and for ghost nodes at 0.5, 1.5 and 2.5 d0.
+template <class K>
+void expect_linear_field_exact(const K& kernel) {
+  const double rho0 = 1000.0;
+  const TaitEquationOfState eos(rho0, 7.0, 20.0);   // the pressures feed only the cap, not tested here
+  const auto rho_at = [&](double x, double z) { return rho0 * (1.0 + 0.03 * x - 5.0 * z); };
+  double worst = 0.0;
+  for (double depth_in_d0 : {0.5, 1.5, 2.5}) {
+    const double xg = 0.013, zg = depth_in_d0 * kD0_m;   // ghost node; the boundary particle mirrors it
+    const double xb = xg, zb = -zg;
+    const MdbcWalls::Sums sums = lattice_sums(kernel, eos, xg, zg, rho_at);
+    ASSERT_GE(std::abs(sums.a.determinant()), MdbcWalls::kDeterminantLimit);
+    const double got = MdbcWalls::boundary_density(sums, xb - xg, zb - zg, rho0);
+    worst = std::max(worst, std::abs(got - rho_at(xb, zb)) / rho0);
+    // Shepard's zeroth order alone would miss by the gradient times the distance: far above round-off.
+    EXPECT_GT(std::abs(sums.s(0) / sums.a(0, 0) - rho_at(xb, zb)) / rho0, 1e-3);
+  }
+  std::printf("[mdbc linear field] worst relative density error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(MdbcWalls, FirstOrderInterpolationExtrapolatesALinearDensityFieldExactly) {
+  const double h = 1.3 * std::sqrt(2.0) * kD0_m;
+  expect_linear_field_exact(WendlandC2Kernel(h));
+  expect_linear_field_exact(QuadraticKernel(h));
 }
 
 AdamiWalls tait_walls(const TaitEquationOfState& eos) {
