@@ -116,7 +116,7 @@ void Component::run_hook(std::string_view call, F&& hook) {
 }
 
 TimePoint Component::time() const {
-  require_state("time", {State::set_up, State::initialising, State::stepping, State::failed});
+  require_state("time", {State::set_up, State::initialising, State::stepping, State::failed, State::terminated});
   return time_;
 }
 
@@ -177,7 +177,7 @@ void Component::terminate() {
 }
 
 void Component::get_real(std::span<const ValueReference> references, std::span<double> values) const {
-  require_state("get_real", {State::initialising, State::stepping});
+  require_state("get_real", {State::initialising, State::stepping, State::failed, State::terminated});
   if (references.size() != values.size()) {
     throw std::invalid_argument(fmt::format("component '{}': get_real with {} references but {} values",
                                             description_.model_name, references.size(), values.size()));
@@ -235,13 +235,37 @@ void Component::set_real(ValueReference reference, double value) {
   set_real(std::span<const ValueReference>(&reference, 1), std::span<const double>(&value, 1));
 }
 
-// State blob: "CFST", u32 name length, model name, i64 time ticks, then the model's own bytes.
+// State blobs. Saved in `stepping` (the master's rollback and the run's checkpoints): "CFST", u32
+// name length, model name, i64 time ticks, then the model's own bytes. Saved in any other state (only
+// a component whose saves_state_in_every_state() is true): "CFSL", u32 name length, model name, u8
+// life-cycle state, i64 time ticks, u8 has stop time, i64 stop ticks, then the model's bytes.
 namespace {
-constexpr char state_magic[4] = {'C', 'F', 'S', 'T'};
+constexpr char stepping_magic[4] = {'C', 'F', 'S', 'T'};
+constexpr char life_cycle_magic[4] = {'C', 'F', 'S', 'L'};
+
+void append_bytes(std::vector<std::uint8_t>& bytes, const void* data, std::size_t size) {
+  const std::size_t at = bytes.size();
+  bytes.resize(at + size);
+  if (size != 0) std::memcpy(bytes.data() + at, data, size);
 }
 
+template <class T>
+void append(std::vector<std::uint8_t>& bytes, const T& value) {
+  append_bytes(bytes, &value, sizeof value);
+}
+
+constexpr Component::State all_states[] = {Component::State::instantiated, Component::State::set_up,
+                                           Component::State::initialising, Component::State::stepping,
+                                           Component::State::failed,       Component::State::terminated};
+}  // namespace
+
 std::vector<std::uint8_t> Component::get_state() const {
-  require_state("get_state", {State::stepping});
+  if (saves_state_in_every_state()) {
+    require_state("get_state", {State::instantiated, State::set_up, State::initialising, State::stepping,
+                                State::failed, State::terminated});
+  } else {
+    require_state("get_state", {State::stepping});
+  }
   std::vector<std::uint8_t> payload;
   try {
     payload = do_get_state();
@@ -250,38 +274,72 @@ std::vector<std::uint8_t> Component::get_state() const {
   } catch (const std::exception& e) {
     throw ComponentError(fmt::format("component '{}': get_state failed: {}", description_.model_name, e.what()));
   }
-  const auto name_size = static_cast<std::uint32_t>(description_.model_name.size());
-  const std::int64_t ticks = time_.time_since_epoch().count();
-  std::vector<std::uint8_t> bytes(sizeof state_magic + sizeof name_size + name_size + sizeof ticks);
-  std::uint8_t* out = bytes.data();
-  std::memcpy(out, state_magic, sizeof state_magic);
-  out += sizeof state_magic;
-  std::memcpy(out, &name_size, sizeof name_size);
-  out += sizeof name_size;
-  std::memcpy(out, description_.model_name.data(), name_size);
-  out += name_size;
-  std::memcpy(out, &ticks, sizeof ticks);
-  bytes.insert(bytes.end(), payload.begin(), payload.end());
+  const bool stepping = state_ == State::stepping;
+  std::vector<std::uint8_t> bytes;
+  append_bytes(bytes, stepping ? stepping_magic : life_cycle_magic, sizeof stepping_magic);
+  append(bytes, static_cast<std::uint32_t>(description_.model_name.size()));
+  append_bytes(bytes, description_.model_name.data(), description_.model_name.size());
+  if (!stepping) append(bytes, static_cast<std::uint8_t>(state_));
+  append(bytes, static_cast<std::int64_t>(time_.time_since_epoch().count()));
+  if (!stepping) {
+    append(bytes, static_cast<std::uint8_t>(stop_.has_value()));
+    append(bytes, static_cast<std::int64_t>(stop_ ? stop_->time_since_epoch().count() : 0));
+  }
+  append_bytes(bytes, payload.data(), payload.size());
   return bytes;
 }
 
 void Component::set_state(std::span<const std::uint8_t> bytes) {
-  require_state("set_state", {State::stepping, State::failed});
-  std::uint32_t name_size = 0;
-  const std::size_t fixed = sizeof state_magic + sizeof name_size;
+  if (saves_state_in_every_state()) {
+    require_state("set_state", {State::instantiated, State::set_up, State::initialising, State::stepping,
+                                State::failed, State::terminated});
+  } else {
+    require_state("set_state", {State::stepping, State::failed});
+  }
   const auto reject = [&](std::string_view why) {
     throw std::invalid_argument(fmt::format("component '{}': set_state: {}", description_.model_name, why));
   };
-  if (bytes.size() < fixed || std::memcmp(bytes.data(), state_magic, sizeof state_magic) != 0) {
+  std::size_t at = 0;
+  const auto read = [&]<class T>(T& value) {
+    if (bytes.size() < at + sizeof value) reject("truncated state");
+    std::memcpy(&value, bytes.data() + at, sizeof value);
+    at += sizeof value;
+  };
+  char magic[4] = {};
+  read(magic);
+  const bool stepping = std::memcmp(magic, stepping_magic, sizeof magic) == 0;
+  if (!stepping && std::memcmp(magic, life_cycle_magic, sizeof magic) != 0) {
     reject("not a component state (bad header)");
   }
-  std::memcpy(&name_size, bytes.data() + sizeof state_magic, sizeof name_size);
-  if (bytes.size() < fixed + name_size + sizeof(std::int64_t)) reject("truncated state");
-  const std::string_view name(reinterpret_cast<const char*>(bytes.data() + fixed), name_size);
+  std::uint32_t name_size = 0;
+  read(name_size);
+  if (bytes.size() < at + name_size) reject("truncated state");
+  const std::string_view name(reinterpret_cast<const char*>(bytes.data() + at), name_size);
+  at += name_size;
   if (name != description_.model_name) reject(fmt::format("the state is of model '{}'", name));
+  State saved_in = State::stepping;
   std::int64_t ticks = 0;
-  std::memcpy(&ticks, bytes.data() + fixed + name_size, sizeof ticks);
-  const auto payload = bytes.subspan(fixed + name_size + sizeof ticks);
+  std::uint8_t has_stop = 0;
+  std::int64_t stop_ticks = 0;
+  if (!stepping) {
+    std::uint8_t code = 0;
+    read(code);
+    if (std::none_of(std::begin(all_states), std::end(all_states),
+                     [&](State s) { return static_cast<std::uint8_t>(s) == code; })) {
+      reject(fmt::format("unknown life-cycle state code {}", code));
+    }
+    saved_in = static_cast<State>(code);
+    if (!saves_state_in_every_state()) {
+      reject(fmt::format("the state was saved in '{}'; this component restores only states saved in 'stepping'",
+                         to_string(saved_in)));
+    }
+  }
+  read(ticks);
+  if (!stepping) {
+    read(has_stop);
+    read(stop_ticks);
+  }
+  const auto payload = bytes.subspan(at);
   // A hook checks the payload before it changes anything, so its std::invalid_argument (a blob that
   // does not fit the model) leaves the component unchanged; any other error means it failed.
   run_hook("set_state", [&] {
@@ -292,7 +350,8 @@ void Component::set_state(std::span<const std::uint8_t> bytes) {
     }
   });
   time_ = TimePoint(Duration(ticks));
-  state_ = State::stepping;
+  if (!stepping) stop_ = has_stop ? std::optional<TimePoint>(TimePoint(Duration(stop_ticks))) : std::nullopt;
+  state_ = saved_in;
 }
 
 }  // namespace coflume::cosim

@@ -14,15 +14,20 @@
 //   any state but terminated --do_step/... throws ComponentError--> failed
 //   failed       --set_state(bytes)-------------->  stepping          (roll back to a saved state)
 //   failed       --terminate()------------------->  terminated
+//   any state    --set_state(bytes)-------------->  the state saved   (saves_state_in_every_state() only)
 //
 // What may be called in which state:
 //   description()                     any state
 //   set_real(parameter variables)     instantiated, set_up, initialising
 //   set_real(input variables)         instantiated, set_up, initialising, stepping
-//   get_real(any variable)            initialising, stepping
-//   time()                            set_up, initialising, stepping, failed
-//   get_state()                       stepping
-//   set_state()                       stepping, failed
+//   get_real(any variable)            initialising, stepping, failed, terminated (failed: the values
+//                                     the model held when it failed, for diagnosis only)
+//   time()                            set_up, initialising, stepping, failed, terminated
+//   get_state()                       stepping; every state if saves_state_in_every_state()
+//   set_state()                       stepping, failed; every state if saves_state_in_every_state()
+// A state saved outside stepping carries its life-cycle state, time and stop time: set_state puts the
+// component back in that state (FMI 2.0 allows fmi2Get/SetFMUstate from instantiated to terminated).
+// A state saved in stepping restores to stepping and keeps the current stop time.
 //   do_step(t, h)                     stepping, with t == time() and h > 0 and t + h <= stop
 // Outputs are set by the model; set_real on an output is an error whatever the state.
 //
@@ -147,6 +152,10 @@ class Component {
   virtual void do_set_real(std::span<const ValueReference> references, std::span<const double> values) = 0;
   virtual std::vector<std::uint8_t> do_get_state() const = 0;
   virtual void do_set_state(std::span<const std::uint8_t> bytes) = 0;
+  // True for a component whose do_get_state/do_set_state work in every life-cycle state (before
+  // initialisation they must carry what set_real set); the base class then allows get_state and
+  // set_state in every state. Default false: states are saved and restored in stepping only.
+  virtual bool saves_state_in_every_state() const { return false; }
 
  private:
   void require_state(std::string_view call, std::initializer_list<State> allowed) const;

@@ -158,20 +158,88 @@ void ControllerComponent::do_set_real(std::span<const ValueReference> references
   }
 }
 
-// State: the held input, then the controller's own bytes.
+// State: "CFCTRL2" and a NUL, the held input, u32 parameter count, (u32 reference, f64 value) per
+// parameter, u8 controller built, u8 parameters changed, then the controller's own bytes if built.
+// A payload without the tag is the layout of earlier versions (the held input, then the controller's
+// bytes, saved in stepping), still read so that older checkpoints resume.
+namespace {
+constexpr char controller_state_tag[8] = {'C', 'F', 'C', 'T', 'R', 'L', '2', '\0'};
+}
+
 std::vector<std::uint8_t> ControllerComponent::do_get_state() const {
-  const auto inner = controller_->get_state();
-  std::vector<std::uint8_t> bytes(sizeof eta_measured_m_ + inner.size());
-  std::memcpy(bytes.data(), &eta_measured_m_, sizeof eta_measured_m_);
-  std::memcpy(bytes.data() + sizeof eta_measured_m_, inner.data(), inner.size());
+  std::vector<std::uint8_t> bytes(controller_state_tag, controller_state_tag + sizeof controller_state_tag);
+  const auto append = [&](const auto& value) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + sizeof value);
+    std::memcpy(bytes.data() + at, &value, sizeof value);
+  };
+  append(eta_measured_m_);
+  append(static_cast<std::uint32_t>(parameters_.size()));
+  for (const auto& [reference, value] : parameters_) {
+    append(static_cast<std::uint32_t>(reference));
+    append(value);
+  }
+  append(static_cast<std::uint8_t>(controller_ != nullptr));
+  append(static_cast<std::uint8_t>(parameters_changed_));
+  if (controller_) {
+    const auto inner = controller_->get_state();
+    const auto* begin = reinterpret_cast<const std::uint8_t*>(inner.data());
+    bytes.insert(bytes.end(), begin, begin + inner.size());
+  }
   return bytes;
 }
 
 void ControllerComponent::do_set_state(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < sizeof eta_measured_m_) throw std::invalid_argument("controller state is truncated");
-  const auto inner = std::as_bytes(bytes.subspan(sizeof eta_measured_m_));
-  controller_->set_state(inner);  // throws std::invalid_argument before changing anything if it does not fit
-  std::memcpy(&eta_measured_m_, bytes.data(), sizeof eta_measured_m_);
+  const bool tagged = bytes.size() >= sizeof controller_state_tag &&
+                      std::memcmp(bytes.data(), controller_state_tag, sizeof controller_state_tag) == 0;
+  if (!tagged) {  // the layout of earlier versions: always saved with the controller built
+    if (bytes.size() < sizeof eta_measured_m_) throw std::invalid_argument("controller state is truncated");
+    if (!controller_) build_controller();
+    controller_->set_state(std::as_bytes(bytes.subspan(sizeof eta_measured_m_)));  // throws before changing
+    std::memcpy(&eta_measured_m_, bytes.data(), sizeof eta_measured_m_);
+    return;
+  }
+  std::size_t at = sizeof controller_state_tag;
+  const auto read = [&](auto& value) {
+    if (bytes.size() < at + sizeof value) throw std::invalid_argument("controller state is truncated");
+    std::memcpy(&value, bytes.data() + at, sizeof value);
+    at += sizeof value;
+  };
+  double eta = 0.0;
+  read(eta);
+  std::uint32_t count = 0;
+  read(count);
+  if (count != parameters_.size()) {
+    throw std::invalid_argument(
+        fmt::format("controller state has {} parameters, this controller {}", count, parameters_.size()));
+  }
+  auto parameters = parameters_;
+  for (auto& [reference, value] : parameters) {
+    std::uint32_t saved_reference = 0;
+    read(saved_reference);
+    read(value);
+    if (saved_reference != reference) {
+      throw std::invalid_argument(fmt::format("controller state has parameter reference {} where this controller has {}",
+                                              saved_reference, reference));
+    }
+  }
+  std::uint8_t built = 0, changed = 0;
+  read(built);
+  read(changed);
+  // Build the restored controller aside, so a payload that does not fit changes nothing.
+  std::unique_ptr<wavemaker::PistonController> controller;
+  if (built != 0) {
+    auto config = base_;
+    for (const auto& [reference, value] : parameters) field(config, reference) = value;
+    controller = std::make_unique<wavemaker::PistonController>(config);  // invalid_argument if it does not fit
+    controller->set_state(std::as_bytes(bytes.subspan(at)));
+  } else if (at != bytes.size()) {
+    throw std::invalid_argument("controller state has bytes after an unbuilt controller");
+  }
+  eta_measured_m_ = eta;
+  parameters_ = std::move(parameters);
+  controller_ = std::move(controller);
+  parameters_changed_ = changed != 0;
 }
 
 }  // namespace coflume::cosim

@@ -60,6 +60,7 @@ class ControllerComponent final : public Component {
   void do_set_real(std::span<const ValueReference> references, std::span<const double> values) override;
   std::vector<std::uint8_t> do_get_state() const override;
   void do_set_state(std::span<const std::uint8_t> bytes) override;
+  bool saves_state_in_every_state() const override { return true; }
 
  private:
   // Builds the controller from the current parameters. Const because get_real in initialisation

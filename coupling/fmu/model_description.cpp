@@ -45,18 +45,24 @@ std::optional<unsigned> unsigned_attribute(const tinyxml2::XMLElement* e, const 
   return value;
 }
 
-// The start attribute of a Real: absent gives 0; present, it must be a whole finite number
-// (DoubleAttribute would turn "abc" into the default silently).
-double start_attribute(const tinyxml2::XMLElement* real, const std::string& source, const char* variable) {
-  const char* text = real->Attribute("start");
-  if (text == nullptr) return 0.0;
+// A real attribute: absent gives nullopt; present, it must be a whole finite number (DoubleAttribute
+// would turn "abc" into the default silently). `where` names the element in the message.
+std::optional<double> real_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& source,
+                                     const std::string& where) {
+  const char* text = e->Attribute(name);
+  if (text == nullptr) return std::nullopt;
   const char* end = text + std::strlen(text);
   double value = 0.0;
   const auto [last, error] = std::from_chars(text, end, value);
   if (error != std::errc() || last != end || !std::isfinite(value)) {
-    fail(source, fmt::format("ScalarVariable '{}' has start=\"{}\", expected a finite number", variable, text));
+    fail(source, fmt::format("{} has {}=\"{}\", expected a finite number", where, name, text));
   }
   return value;
+}
+
+// The start attribute of a Real: absent gives 0.
+double start_attribute(const tinyxml2::XMLElement* real, const std::string& source, const char* variable) {
+  return real_attribute(real, "start", source, fmt::format("ScalarVariable '{}'", variable)).value_or(0.0);
 }
 
 }  // namespace
@@ -79,6 +85,7 @@ ModelDescription parse_model_description(const std::string& xml, const std::stri
   md.guid = root->Attribute("guid") ? root->Attribute("guid") : "";
   if (md.model_name.empty()) fail(source, "<fmiModelDescription> has no modelName");
   if (md.guid.empty()) fail(source, "<fmiModelDescription> has no guid");
+  md.version = root->Attribute("version") ? root->Attribute("version") : "";
 
   const auto* cs = root->FirstChildElement("CoSimulation");
   if (cs == nullptr) fail(source, "no <CoSimulation> element: not a co-simulation FMU");
@@ -92,6 +99,21 @@ ModelDescription parse_model_description(const std::string& xml, const std::stri
     for (auto* u = units->FirstChildElement("Unit"); u != nullptr; u = u->NextSiblingElement("Unit")) {
       if (u->Attribute("name")) md.unit_definitions.emplace_back(u->Attribute("name"));
     }
+  }
+
+  if (const auto* categories = root->FirstChildElement("LogCategories")) {
+    for (auto* c = categories->FirstChildElement("Category"); c != nullptr; c = c->NextSiblingElement("Category")) {
+      if (c->Attribute("name")) md.log_categories.emplace_back(c->Attribute("name"));
+    }
+  }
+  if (const auto* experiment = root->FirstChildElement("DefaultExperiment")) {
+    // FMI 2.0 gives no defaults for absent attributes; 0 here means "not given".
+    DefaultExperiment d;
+    d.start_time_s = real_attribute(experiment, "startTime", source, "<DefaultExperiment>").value_or(0.0);
+    d.stop_time_s = real_attribute(experiment, "stopTime", source, "<DefaultExperiment>").value_or(0.0);
+    d.tolerance = real_attribute(experiment, "tolerance", source, "<DefaultExperiment>");
+    d.step_size_s = real_attribute(experiment, "stepSize", source, "<DefaultExperiment>").value_or(0.0);
+    md.default_experiment = d;
   }
 
   md.variables.model_name = md.model_name;
@@ -166,7 +188,8 @@ std::string write_model_description(const cosim::ComponentDescription& descripti
   root->SetAttribute("modelName", description.model_name.c_str());
   root->SetAttribute("guid", info.guid.c_str());
   root->SetAttribute("description", description.description.c_str());
-  root->SetAttribute("generationTool", info.generation_tool.c_str());
+  root->SetAttribute("version", info.version.c_str());
+  root->SetAttribute("generationTool", ("CoFlume " + info.version).c_str());
   root->SetAttribute("variableNamingConvention", "flat");
   root->SetAttribute("numberOfEventIndicators", 0);
 
@@ -186,6 +209,20 @@ std::string write_model_description(const cosim::ComponentDescription& descripti
   for (const auto& v : description.variables) units.insert(v.unit);
   auto* unit_definitions = root->InsertNewChildElement("UnitDefinitions");
   for (const auto& u : units) unit_definitions->InsertNewChildElement("Unit")->SetAttribute("name", u.c_str());
+
+  auto* categories = root->InsertNewChildElement("LogCategories");
+  for (const auto& category : log_categories) {
+    auto* element = categories->InsertNewChildElement("Category");
+    element->SetAttribute("name", category.name);
+    element->SetAttribute("description", category.description);
+  }
+
+  const auto& experiment = info.default_experiment;
+  auto* default_experiment = root->InsertNewChildElement("DefaultExperiment");
+  default_experiment->SetAttribute("startTime", fmt::format("{}", experiment.start_time_s).c_str());
+  default_experiment->SetAttribute("stopTime", fmt::format("{}", experiment.stop_time_s).c_str());
+  if (experiment.tolerance) default_experiment->SetAttribute("tolerance", fmt::format("{}", *experiment.tolerance).c_str());
+  default_experiment->SetAttribute("stepSize", fmt::format("{}", experiment.step_size_s).c_str());
 
   auto* variables = root->InsertNewChildElement("ModelVariables");
   std::vector<std::size_t> outputs;

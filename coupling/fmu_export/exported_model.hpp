@@ -5,6 +5,7 @@
 // the same ComponentDescription.
 
 #include "coupling/cosim/component.hpp"
+#include "coupling/fmu/model_description.hpp"
 
 #include <functional>
 #include <memory>
@@ -15,6 +16,7 @@ namespace coflume::fmu_export {
 struct ExportedModel {
   std::string model_identifier;  // = the shared library's base name and <CoSimulation modelIdentifier>
   std::function<std::unique_ptr<cosim::Component>()> make;  // a fresh component in state instantiated
+  fmu::DefaultExperiment default_experiment;                // written to modelDescription.xml
 };
 
 const ExportedModel& exported_model();

@@ -11,14 +11,23 @@
 // the logger callback. Integer, Boolean and String access succeeds only for zero variables (the
 // model has none); directional and input/output derivatives are not provided (fmi2Error), and the
 // asynchronous-step status functions answer fmi2Discard except fmi2LastSuccessfulTime and
-// fmi2Terminated.
+// fmi2Terminated. FMU states can be saved and restored in every state FMI 2.0 allows (instantiated
+// to terminated, and after an error): a restored state brings back its life-cycle state too.
+//
+// Logging: errors go to the importer's logger always (categories logStatusError, logStatusFatal);
+// debug messages (logEvents: life-cycle changes and state saves/restores; logFmiCalls: every call
+// with its arguments) only while debug logging is on, for the categories fmi2SetDebugLogging named
+// (none named = all; logAll = all). The categories are those of fmu::log_categories, declared in
+// modelDescription.xml.
 
 #include "coupling/fmu/description_guid.hpp"
 #include "coupling/fmu/fmi2_api.hpp"
 #include "coupling/fmu_export/exported_model.hpp"
 
+#include <array>
 #include <cstring>
 #include <exception>
+#include <fmt/format.h>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,10 +37,21 @@ namespace {
 using coflume::cosim::Component;
 using coflume::fmu_export::exported_model;
 
+using coflume::fmu::log_categories;
+constexpr std::size_t category_count = std::size(log_categories);
+
+std::size_t category_index(std::string_view name) {
+  for (std::size_t i = 0; i < category_count; ++i) {
+    if (name == log_categories[i].name) return i;
+  }
+  return category_count;
+}
+
 struct Instance {
   std::string name;
   fmi2CallbackFunctions callbacks{};
   bool logging_on = false;
+  std::array<bool, category_count> category_on{};  // which debug categories are logged while on
   std::unique_ptr<Component> component;
 };
 
@@ -43,6 +63,19 @@ void log(const Instance* instance, fmi2Status status, const char* category, cons
   if (instance == nullptr || instance->callbacks.logger == nullptr) return;
   instance->callbacks.logger(instance->callbacks.componentEnvironment, instance->name.c_str(), status, category,
                              "%s", message.c_str());
+}
+
+// A debug message of `category` (logEvents or logFmiCalls): sent only while logging is on and the
+// category (or logAll) is enabled. `message` is only built then.
+template <class MakeMessage>
+void debug(const Instance& instance, const char* category, MakeMessage&& make_message) {
+  if (!instance.logging_on) return;
+  const bool on = instance.category_on[category_index(category)] || instance.category_on[category_index("logAll")];
+  if (on) log(&instance, fmi2OK, category, make_message());
+}
+
+std::string state_name(const Instance& instance) {
+  return std::string(coflume::cosim::to_string(instance.component->state()));
 }
 
 // Runs `body` on the instance and turns exceptions into FMI status codes (FMI 2.0 section 2.1.3).
@@ -77,10 +110,27 @@ fmi2Status no_variables_of_type(Instance& instance, std::size_t nvr, const char*
 COFLUME_FMI2_EXPORT const char* fmi2GetTypesPlatform(void) { return coflume::fmu::fmi2_types_platform; }
 COFLUME_FMI2_EXPORT const char* fmi2GetVersion(void) { return coflume::fmu::fmi2_version; }
 
-COFLUME_FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean logging_on, std::size_t,
-                                                   const fmi2String[]) {
+COFLUME_FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean logging_on, std::size_t n_categories,
+                                                   const fmi2String categories[]) {
   return guarded(c, "fmi2SetDebugLogging", [&](Instance& i) {
+    std::array<bool, category_count> on{};
+    if (n_categories == 0) on.fill(true);
+    for (std::size_t k = 0; k < n_categories; ++k) {
+      const std::string_view name = categories != nullptr && categories[k] != nullptr ? categories[k] : "";
+      const std::size_t index = category_index(name);
+      if (index == category_count) {
+        std::string known;
+        for (const auto& category : log_categories) known += std::string(known.empty() ? "" : ", ") + category.name;
+        log(&i, fmi2Error, "logStatusError",
+            fmt::format("fmi2SetDebugLogging: unknown log category '{}'; this FMU has: {}", name, known));
+        return fmi2Error;
+      }
+      on[index] = true;
+    }
     i.logging_on = logging_on != 0;
+    i.category_on = on;
+    debug(i, "logFmiCalls", [&] { return fmt::format("fmi2SetDebugLogging(loggingOn = {}, {} categories)",
+                                                     i.logging_on, n_categories); });
     return fmi2OK;
   });
 }
@@ -92,6 +142,7 @@ COFLUME_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instance_name, fmi2
   instance->name = instance_name ? instance_name : "";
   if (functions != nullptr) instance->callbacks = *functions;
   instance->logging_on = logging_on != 0;
+  instance->category_on.fill(true);  // until fmi2SetDebugLogging names some
   try {
     if (type != fmi2CoSimulation) {
       log(instance.get(), fmi2Error, "logStatusError", "only fmi2CoSimulation is supported");
@@ -108,6 +159,7 @@ COFLUME_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instance_name, fmi2
     log(instance.get(), fmi2Fatal, "logStatusFatal", std::string("fmi2Instantiate: ") + e.what());
     return nullptr;
   }
+  debug(*instance, "logEvents", [&] { return fmt::format("instantiated '{}'", instance->name); });
   return instance.release();
 }
 
@@ -120,6 +172,10 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean,
     std::optional<coflume::cosim::TimePoint> stop;
     if (stop_time_defined) stop = to_time_point(stop_time);
     i.component->setup_experiment(to_time_point(start_time), stop);
+    debug(i, "logFmiCalls", [&] {
+      return stop ? fmt::format("fmi2SetupExperiment(startTime = {} s, stopTime = {} s)", start_time, stop_time)
+                  : fmt::format("fmi2SetupExperiment(startTime = {} s, no stop time)", start_time);
+    });
     return fmi2OK;
   });
 }
@@ -127,6 +183,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean,
 COFLUME_FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
   return guarded(c, "fmi2EnterInitializationMode", [](Instance& i) {
     i.component->enter_initialisation();
+    debug(i, "logEvents", [&] { return "fmi2EnterInitializationMode: now " + state_name(i); });
     return fmi2OK;
   });
 }
@@ -134,6 +191,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 COFLUME_FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
   return guarded(c, "fmi2ExitInitializationMode", [](Instance& i) {
     i.component->exit_initialisation();
+    debug(i, "logEvents", [&] { return "fmi2ExitInitializationMode: now " + state_name(i); });
     return fmi2OK;
   });
 }
@@ -141,6 +199,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
 COFLUME_FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c) {
   return guarded(c, "fmi2Terminate", [](Instance& i) {
     i.component->terminate();
+    debug(i, "logEvents", [&] { return "fmi2Terminate: now " + state_name(i); });
     return fmi2OK;
   });
 }
@@ -148,6 +207,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c) {
 COFLUME_FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c) {
   return guarded(c, "fmi2Reset", [](Instance& i) {
     i.component = exported_model().make();  // back to the state after fmi2Instantiate
+    debug(i, "logEvents", [] { return std::string("fmi2Reset: now instantiated, parameters at their start values"); });
     return fmi2OK;
   });
 }
@@ -164,6 +224,11 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueRefer
                                            const fmi2Real value[]) {
   return guarded(c, "fmi2SetReal", [&](Instance& i) {
     i.component->set_real(std::span(vr, nvr), std::span(value, nvr));
+    debug(i, "logFmiCalls", [&] {
+      std::string list;
+      for (std::size_t k = 0; k < nvr; ++k) list += fmt::format("{}{} = {}", k ? ", " : "", vr[k], value[k]);
+      return fmt::format("fmi2SetReal({})", list);
+    });
     return fmi2OK;
   });
 }
@@ -201,6 +266,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* st
     } else {
       *state = new SavedState{std::move(bytes)};
     }
+    debug(i, "logEvents", [&] { return "fmi2GetFMUstate: saved in state " + state_name(i); });
     return fmi2OK;
   });
 }
@@ -209,6 +275,7 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate sta
   return guarded(c, "fmi2SetFMUstate", [&](Instance& i) {
     if (state == nullptr) throw std::invalid_argument("null FMU state");
     i.component->set_state(static_cast<SavedState*>(state)->bytes);
+    debug(i, "logEvents", [&] { return "fmi2SetFMUstate: restored, now " + state_name(i); });
     return fmi2OK;
   });
 }
@@ -281,6 +348,9 @@ COFLUME_FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current_comm
   return guarded(c, "fmi2DoStep", [&](Instance& i) {
     i.component->do_step(coflume::cosim::to_time_point(current_communication_point),
                          coflume::cosim::to_duration(communication_step_size));
+    debug(i, "logFmiCalls", [&] {
+      return fmt::format("fmi2DoStep(t = {} s, h = {} s)", current_communication_point, communication_step_size);
+    });
     return fmi2OK;
   });
 }

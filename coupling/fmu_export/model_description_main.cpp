@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     const auto& model = coflume::fmu_export::exported_model();
     const auto component = model.make();
     const auto& description = component->description();
-    const coflume::fmu::ExportInfo info{model.model_identifier, coflume::fmu::description_guid(description),
-                                        std::string("CoFlume ") + argv[2]};
+    const coflume::fmu::ExportInfo info{model.model_identifier, coflume::fmu::description_guid(description), argv[2],
+                                        model.default_experiment};
     std::ofstream out(argv[1], std::ios::binary);
     out << coflume::fmu::write_model_description(description, info);
     if (!out) throw std::runtime_error(std::string("cannot write ") + argv[1]);

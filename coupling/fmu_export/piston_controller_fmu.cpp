@@ -7,10 +7,12 @@
 namespace coflume::fmu_export {
 
 const ExportedModel& exported_model() {
-  static const ExportedModel model{"coflume_piston_controller", [] {
-                                     return std::make_unique<cosim::ControllerComponent>(
-                                         cosim::exported_controller_configuration());
-                                   }};
+  // Default experiment: the 5 s ramp and about 34 periods of 1.6 s; CVODE's relative tolerance; a
+  // communication step of T/160 = 0.01 s.
+  static const ExportedModel model{
+      "coflume_piston_controller",
+      [] { return std::make_unique<cosim::ControllerComponent>(cosim::exported_controller_configuration()); },
+      {0.0, 60.0, cosim::exported_controller_configuration().solver.relative_tolerance, 0.01}};
   return model;
 }
 

@@ -87,8 +87,10 @@ TEST(CosimComponent, ModelFailureEntersFailedAndOnlyRollbackOrTerminateRemain) {
   c->fail_next_step = true;
   EXPECT_THROW(c->do_step(to_time_point(0.25), to_duration(0.25)), ComponentError);
   EXPECT_EQ(c->state(), Component::State::failed);
-  EXPECT_THROW(c->get_real(12), CallOrderError);
+  EXPECT_THROW(c->set_real(10, 2.0), CallOrderError);
+  EXPECT_THROW(c->get_state(), CallOrderError);  // this model saves states in stepping only
   EXPECT_THROW(c->do_step(to_time_point(0.25), to_duration(0.25)), CallOrderError);
+  EXPECT_NO_THROW(c->get_real(12));  // allowed for diagnosis; the value is whatever the model held
   c->set_state(saved);  // roll back
   EXPECT_EQ(c->state(), Component::State::stepping);
   EXPECT_EQ(c->time(), to_time_point(0.25));
