@@ -107,4 +107,37 @@ PacketExperimentResult run_packet_absorption(const PistonControllerConfig& contr
   return r;
 }
 
+BiasDriftResult run_held_bias_drift(const PistonControllerConfig& controller_config, double bias_m, double step_s,
+                                    double duration_s) {
+  if (!std::isfinite(bias_m)) throw std::invalid_argument("wavemaker: the gauge bias must be finite");
+  if (!(step_s > 0.0)) throw std::invalid_argument("wavemaker: the bias-drift step must be > 0");
+  PistonControllerConfig cfg = controller_config;
+  cfg.generation = GenerationConfig{};
+  cfg.generation.signal = "none";
+  PistonController ctrl(cfg);
+  if (!(duration_s > 0.0)) {
+    const auto& drift = ctrl.drift();
+    if (drift.method() == "pi_position_loop") {
+      duration_s = 10.0 * 2.0 * std::numbers::pi / drift.corner_frequency_rad_per_s();
+    } else if (drift.method() == "leaky_integrator") {
+      duration_s = 10.0 * drift.time_constant_s();
+    } else {
+      duration_s = 600.0;
+    }
+  }
+  BiasDriftResult r{bias_m, step_s, duration_s, 0.0, 0.0, 0.0};
+  const auto steps = static_cast<long>(std::ceil(duration_s / step_s));
+  for (long n = 0; n < steps; ++n) {
+    ctrl.set_measured_elevation_m(bias_m);
+    ctrl.do_step(ctrl.time_s(), step_s);
+    const double x = ctrl.paddle_position_m();
+    if (std::abs(x) > r.peak_m) {
+      r.peak_m = std::abs(x);
+      r.peak_time_s = ctrl.time_s();
+    }
+    r.end_m = x;
+  }
+  return r;
+}
+
 }  // namespace coflume::wavemaker

@@ -38,4 +38,18 @@ struct PacketExperimentResult {
 PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller,
                                              const PacketExperimentConfig& experiment);
 
+// Drift under a constant gauge bias, feedback model (a) of docs/theory.md section 3: the controller
+// alone (generation off), its measured elevation held at bias_m for duration_s in steps of step_s
+// (duration_s <= 0: ten times the drift loop's time scale, 2 pi / omega_c for pi_position_loop, tau_d
+// for leaky_integrator, else 600 s). It is the worst case of a biased gauge in front of a paddle: a
+// fluid that answers the paddle's own long wave (model (b), a semi-infinite flume) halves the drive.
+struct BiasDriftResult {
+  double bias_m, step_s, duration_s;
+  double peak_m;       // the largest |X| [m] over the run (X is the mean position: no waves)
+  double peak_time_s;  // when it happened
+  double end_m;        // X at the end of the run
+};
+BiasDriftResult run_held_bias_drift(const PistonControllerConfig& controller, double bias_m, double step_s,
+                                    double duration_s = 0.0);
+
 }  // namespace coflume::wavemaker

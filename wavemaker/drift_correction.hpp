@@ -24,9 +24,12 @@ namespace coflume::wavemaker {
 struct DriftConfig {
   // Name from known_drift_corrections(). Default "pi_position_loop".
   std::string method = "pi_position_loop";
-  // pi_position_loop: corner period 2 pi / omega_c [s]. Default 100 s; bounds > 0. Keep
-  // omega_c <= omega_peak / 50 (docs/theory.md section 3). Ignored when corner_frequency_rad_per_s is set.
-  double corner_period_s = 100.0;
+  // pi_position_loop: corner period 2 pi / omega_c [s]. Default 50 s; bounds > 0. It trades drift
+  // against long-wave absorption (docs/theory.md section 3, "Drift under a gauge bias"): a constant
+  // 1 mm bias moves the paddle's mean up to 0.0726 sqrt(g/h) T_c mm (16 mm at h = 0.5 m, 20 mm at
+  // 0.325 m), while |R| below kh ~ 0.3 grows as the corner gets faster. Ignored when
+  // corner_frequency_rad_per_s is set.
+  double corner_period_s = 50.0;
   // pi_position_loop: corner frequency omega_c [rad/s]; NaN (default) = use corner_period_s.
   double corner_frequency_rad_per_s = std::numeric_limits<double>::quiet_NaN();
   // pi_position_loop: damping ratio zeta [-]. Default 1/sqrt(2); bounds (0, 2].

@@ -5,6 +5,8 @@
 //   DIR/controller_measured.csv  |R| measured with a packet in the modal flume surrogate vs predicted
 //   DIR/controller.png           |R| vs kh, and gain magnitude and phase against the ideal
 //   DIR/controller_spectral.json with --jonswap-tp-s: the spectrum-weighted K_r for that sea
+//   DIR/controller_drift.json    the paddle's largest mean excursion under a constant 1 mm gauge
+//                                bias (run_held_bias_drift: the controller alone, the worst case)
 // (wavemaker/absorption_experiment.hpp; plotted by scripts/plot_controller.py with /usr/bin/python3).
 #include "coupling/app/commands.hpp"
 #include "wavemaker/absorption_experiment.hpp"
@@ -119,6 +121,22 @@ void run_controller(ControllerOptions o) {
                                o.jonswap_tp_s, o.jonswap_gamma, continuous, held, o.steps_per_period);
     }
 
+    {
+      // The drift a gauge bias causes (wavemaker::run_held_bias_drift), per mm of bias.
+      constexpr double bias_m = 1e-3;
+      const auto drift = wavemaker::run_held_bias_drift(cfg, bias_m, 0.05);
+      const auto path = std::filesystem::path(o.out_dir) / "controller_drift.json";
+      std::ofstream js(path);
+      if (!js) throw std::runtime_error("cannot write " + path.string());
+      js << fmt::format("{{\n  \"drift_method\": \"{}\",\n  \"bias_m\": {},\n  \"step_s\": {},\n  \"duration_s\": {},\n"
+                        "  \"peak_excursion_m\": {:.8f},\n  \"peak_time_s\": {:.3f},\n  \"end_position_m\": {:.8f}\n}}\n",
+                        cfg.drift.method, bias_m, drift.step_s, drift.duration_s, drift.peak_m, drift.peak_time_s,
+                        drift.end_m);
+      std::cout << fmt::format("a 1 mm gauge bias moves the paddle's mean up to {:.1f} mm (at {:.1f} s; {:.1f} mm after "
+                               "{:.0f} s; the controller alone, the worst case)\n",
+                               drift.peak_m * 1e3, drift.peak_time_s, drift.end_m * 1e3, drift.duration_s);
+    }
+
     const auto measured_path = std::filesystem::path(o.out_dir) / "controller_measured.csv";
     std::ofstream me(measured_path);
     if (!me) throw std::runtime_error("cannot write " + measured_path.string());
@@ -179,7 +197,7 @@ void register_controller_command(CLI::App& app) {
   sub->add_option("--denominator", o->denominator, "user_rational D(s~) coefficients, ascending, comma-separated");
   sub->add_flag("--compensate-gauge-distance", c.absorption.compensate_gauge_distance, "append the Pade gauge-delay compensation");
   sub->add_option("--drift", c.drift.method, "pi_position_loop | leaky_integrator | event_return | none (default pi_position_loop)");
-  sub->add_option("--corner-period-s", c.drift.corner_period_s, "PI corner period [s] (default 100)");
+  sub->add_option("--corner-period-s", c.drift.corner_period_s, "PI corner period [s] (default 50)");
   sub->add_option("--corner-frequency-rad-per-s", c.drift.corner_frequency_rad_per_s, "PI corner frequency [rad/s] (overrides the period)");
   sub->add_option("--damping-ratio", c.drift.damping_ratio, "PI damping ratio (default 0.7071)");
   sub->add_option("--time-constant-s", c.drift.time_constant_s, "leaky integrator tau_d [s] (default 30)");

@@ -344,8 +344,11 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                     to_strings(wavemaker::known_drift_corrections()), "pi_position_loop",
                     "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
                     "X' = U - X/tau; event_return: ease back past a threshold; none")
-          .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s", 100.0,
-                kControllerTime, "2 pi / omega_c; keep omega_c <= omega/50 unless folded (fold_period_s, docs/wavemaker.md section 3)", {"pi_position_loop"})
+          .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s",
+                wavemaker::DriftConfig{}.corner_period_s, kControllerTime,
+                "2 pi / omega_c; a 1 mm gauge bias moves the paddle's mean up to 0.0726 sqrt(g/h) T_c mm (16 mm "
+                "at h = 0.5 m for 50 s); a slower corner absorbs long waves better (docs/theory.md section 3)",
+                {"pi_position_loop"})
           .real("damping_ratio", &wavemaker::DriftConfig::damping_ratio, "", 0.70710678118654752,
                 Bounds::open_closed(0.0, 2.0), "zeta", {"pi_position_loop"})
           .real("time_constant_s", &wavemaker::DriftConfig::time_constant_s, "s", 30.0,

@@ -5,10 +5,12 @@
 #include "coupling/fmu/fmu_archive.hpp"
 #include "coupling/fmu/fmu_component.hpp"
 #include "coupling/fmu/model_description.hpp"
+#include "wavemaker/linear_wave_theory.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <set>
 
 namespace coflume::fmu {
@@ -83,6 +85,42 @@ TEST(FmuPistonController, StateRestoreThroughTheFmuContinuesBitIdentically) {
   const auto first = run_on();
   fmu->set_state(saved);
   expect_bit_identical(run_on(), first, "paddle_x_m after restore");
+}
+
+// docs/theory.md section 3, "Drift under a gauge bias": the FMU's default wave (T = 1.6 s, H = 0.05 m,
+// h = 0.5 m) in front of a fluid that makes exactly the target wave, read by a gauge with a constant
+// 3 mm offset. The paddle's mean over each wave period must stay within one Biesel stroke S
+// (51 mm) of zero: 48 mm is predicted with the default 50 s corner (16.1 mm per mm of bias); the
+// earlier 100 s corner gave 96 mm, about two strokes.
+TEST(FmuPistonController, AThreeMillimetreGaugeBiasKeepsThePaddleMeanWithinOneStroke) {
+  auto fmu = FmuComponent::load(controller_fmu);
+  const auto& vars = fmu->description();
+  const auto eta = vars.variable("eta_measured_m").reference;
+  const auto x = vars.variable("paddle_x_m").reference;
+  const auto target = vars.variable("eta_target_m").reference;
+  fmu->setup_experiment(cosim::time_zero, std::nullopt);
+  fmu->enter_initialisation();
+  fmu->exit_initialisation();
+  const double period_s = 1.6, height_m = 0.05, depth_m = 0.5, bias_m = 0.003, step_s = 0.01;
+  const int per_period = 160;  // T / step
+  const double kh = wavemaker::wave_number_per_m(2.0 * std::numbers::pi / period_s, depth_m) * depth_m;
+  const double stroke_m = height_m / wavemaker::piston_height_to_stroke(kh);
+  std::vector<double> positions;
+  cosim::TimePoint t = cosim::time_zero;
+  for (int k = 0; k < 200 * per_period; ++k) {  // 320 s: past the drift's peak and its return
+    fmu->set_real(eta, fmu->get_real(target) + bias_m);
+    fmu->do_step(t, cosim::to_duration(step_s));
+    t += cosim::to_duration(step_s);
+    positions.push_back(fmu->get_real(x));
+  }
+  double largest_mean = 0.0, window = 0.0;
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    window += positions[k];
+    if (k >= per_period) window -= positions[k - per_period];
+    if (k + 1 >= per_period) largest_mean = std::max(largest_mean, std::abs(window / per_period));
+  }
+  EXPECT_GT(largest_mean, 0.5 * stroke_m);  // the bias does drive the paddle: the check can fail
+  EXPECT_LT(largest_mean, stroke_m) << "stroke " << stroke_m << " m";
 }
 
 TEST(FmuPistonController, ModelDescriptionIsCompleteWithUniqueReferencesAndDeclaredUnits) {

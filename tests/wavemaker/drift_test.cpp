@@ -160,5 +160,37 @@ TEST(DriftClosedFlume, PiLoopKeepsMeanPositionBelowTenthOfStrokeOver1000Periods)
   RecordProperty("drift_means", text.str());
 }
 
+// run_held_bias_drift (what `flume controller` reports per mm of bias) against model (a)'s closed
+// form: with the shallow-water gain the excursion is -(K delta / omega_d) e^{-zeta omega_c t}
+// sin(omega_d t), largest at omega_d t* = atan(omega_d / (zeta omega_c)). Sampled every 0.05 s, the
+// peak is found within (0.05 s)^2 of curvature: 1e-4 relative.
+TEST(DriftUnderBias, HeldBiasPeakMatchesModelAForTheDefaultLoop) {
+  PistonControllerConfig c;
+  c.depth_m = h;
+  c.absorption.filter = "shallow_water_gain";
+  const auto r = run_held_bias_drift(c, delta, 0.05);
+  const DriftConfig defaults;
+  const double wc = 2.0 * std::numbers::pi / defaults.corner_period_s, z = defaults.damping_ratio;
+  const double wd = wc * std::sqrt(1.0 - z * z);
+  const double t_peak = std::atan(wd / (z * wc)) / wd;
+  const double peak = (K * delta / wd) * std::exp(-z * wc * t_peak) * std::sin(wd * t_peak);
+  EXPECT_NEAR(r.peak_m / peak, 1.0, 1e-4);
+  EXPECT_NEAR(r.peak_time_s, t_peak, 0.05);
+  EXPECT_DOUBLE_EQ(r.duration_s, 10.0 * defaults.corner_period_s);
+  EXPECT_LT(std::abs(r.end_m), 1e-3 * r.peak_m);  // the loop brings the paddle back
+}
+
+// The default loop's bound, as docs/theory.md states it: 0.0726 K T_c per unit bias (zeta = 1/sqrt 2),
+// i.e. 20 mm per mm of bias at h = 0.325 m with the 50 s corner, half the 40 mm of the earlier 100 s.
+TEST(DriftUnderBias, DefaultLoopMovesThePaddleAtMost20MillimetresPerMillimetreOfBias) {
+  PistonControllerConfig c;
+  c.depth_m = h;
+  c.absorption.filter = "shallow_water_gain";
+  const auto r = run_held_bias_drift(c, delta, 0.05);
+  EXPECT_NEAR(r.peak_m, 0.0726 * K * DriftConfig{}.corner_period_s * delta, 0.001 * r.peak_m);
+  EXPECT_LT(r.peak_m / delta, 20.0);
+}
+
 }  // namespace
 }  // namespace coflume::wavemaker
+
