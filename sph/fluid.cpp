@@ -8,6 +8,7 @@
 #include "sph/monitors/step_monitors.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -57,6 +58,7 @@ struct Fluid::Impl {
   }
   FluidState state;
   std::optional<StepMonitors> monitors;
+  StepWallTimes wall;
   std::vector<std::uint8_t> good_bytes;
   std::int64_t good_step = -1;
   double good_time_s = 0.0;
@@ -98,18 +100,26 @@ double Fluid::stable_time_step() const {
 }
 
 void Fluid::step(double dt_s) {
+  using Clock = std::chrono::steady_clock;
   Impl& m = *impl_;
   const double paddle_u_start =
       m.state.motion_set ? m.state.next_start.velocity_m_s : m.state.paddle_now.velocity_m_s;
+  const auto start = Clock::now();
   m.state.step(dt_s);
+  const auto stepped = Clock::now();
+  m.wall.state_step_s += std::chrono::duration<double>(stepped - start).count();
   if (!m.monitors) return;
-  if (std::optional<TripReport> trip = m.monitors->after_step(m.state, dt_s, paddle_u_start)) {
+  std::optional<TripReport> trip = m.monitors->after_step(m.state, dt_s, paddle_u_start);
+  if (!trip && m.monitors->full_check_due(m.state.steps)) m.keep_good_state();
+  m.wall.monitors_s += std::chrono::duration<double>(Clock::now() - stepped).count();
+  if (trip) {
     trip->last_good_step = m.good_step;
     trip->last_good_time_s = m.good_time_s;
     throw MonitorTrip(std::move(*trip));
   }
-  if (m.monitors->full_check_due(m.state.steps)) m.keep_good_state();
 }
+
+const StepWallTimes& Fluid::step_wall_times() const { return impl_->wall; }
 
 std::span<const std::uint8_t> Fluid::last_good_state() const { return impl_->good_bytes; }
 std::int64_t Fluid::last_good_step() const { return impl_->good_step; }

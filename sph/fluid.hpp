@@ -63,6 +63,13 @@ struct Diagnostics {
   std::int64_t particles_in_walls = 0;   // fluid particles behind a wall (outside the fluid side)
 };
 
+// Wall time spent inside Fluid::step since construction, for a run's profile (not part of the state:
+// a restored fluid keeps counting from its own start).
+struct StepWallTimes {
+  double state_step_s = 0.0;  // FluidState::step: the bare SPH step
+  double monitors_s = 0.0;    // the monitors after each step and the last good state they keep
+};
+
 class Fluid {
  public:
   explicit Fluid(FluidSetup setup);
@@ -78,6 +85,7 @@ class Fluid {
   void set_paddle_motion(const PaddleMotion& start, const PaddleMotion& end);
   double stable_time_step() const;
   void step(double dt_s);
+  const StepWallTimes& step_wall_times() const;
 
   double time_s() const;
   std::int64_t steps() const;

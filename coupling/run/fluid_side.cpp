@@ -98,6 +98,10 @@ class SphSide final : public FluidSide {
     return j;
   }
   std::size_t size() const override { return particles_; }
+  FluidStepWallTimes step_wall_times() const override {
+    const sph::StepWallTimes& t = fluid_->fluid().step_wall_times();
+    return {t.state_step_s, t.monitors_s};
+  }
 
  private:
   std::vector<sph::ProbeSpec> probes_;

@@ -18,6 +18,12 @@
 
 namespace coflume::run {
 
+// Wall time the fluid spent in its own steps since it was built (for the run's profile).
+struct FluidStepWallTimes {
+  double solver_step_s = 0.0;  // the solver's bare step (FluidState::step for SPH)
+  double monitors_s = 0.0;     // the SPH monitors after each step
+};
+
 class FluidSide {
  public:
   virtual ~FluidSide() = default;
@@ -42,6 +48,8 @@ class FluidSide {
   virtual nlohmann::json describe() const = 0;
   // Size of the model for throughput figures: particles (sph) or modes (linear).
   virtual std::size_t size() const = 0;
+  // Zero for a fluid that does not time its steps (the linear surrogate: the coupling phase holds them).
+  virtual FluidStepWallTimes step_wall_times() const { return {}; }
 };
 
 // What a resumed run knows about its fluid: the paddle gauge's tare its first start measured (the

@@ -1,5 +1,7 @@
 #include "coupling/run/recorders.hpp"
 
+#include <chrono>
+
 namespace coflume::run {
 
 namespace fs = std::filesystem;
@@ -48,15 +50,27 @@ Recorders::Recorders(const FluidSide& fluid, const scene::OutputRequest& out, co
 }
 
 void Recorders::sample(const FluidSide& fluid, double t_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
   if (probes_ && probe_clock_.due(t_s)) {
+    const auto start = Clock::now();
     fluid.read_probes(probe_row_);
     probes_->append(t_s, probe_row_);
+    wall_.probes_s += seconds_since(start);
   }
   if (diagnostic_clock_.due(t_s)) {
+    const auto start = Clock::now();
     fluid.read_diagnostics(diagnostic_row_);
     diagnostics_->append(t_s, diagnostic_row_);
+    wall_.diagnostics_s += seconds_since(start);
   }
-  if (snapshots_ && snapshot_clock_.due(t_s)) fluid.write_snapshot(*snapshots_, t_s);
+  if (snapshots_ && snapshot_clock_.due(t_s)) {
+    const auto start = Clock::now();
+    fluid.write_snapshot(*snapshots_, t_s);
+    wall_.snapshots_s += seconds_since(start);
+  }
 }
 
 void Recorders::flush() {

@@ -55,6 +55,13 @@ std::unique_ptr<CountingWriter> open_series(const std::filesystem::path& dir, co
                                             std::vector<io::SignalSpec> signals,
                                             const nlohmann::json* checkpoint_series);
 
+// Wall time each recorder took since the Recorders were built (for the run's profile).
+struct RecorderWallTimes {
+  double probes_s = 0.0;       // evaluating the probes and appending their row
+  double diagnostics_s = 0.0;  // the fluid's diagnostics and their row
+  double snapshots_s = 0.0;    // particle snapshots (HDF5 + XDMF)
+};
+
 class Recorders {
  public:
   // `checkpoint`: the meta of the checkpoint to resume from (null: a fresh run).
@@ -65,12 +72,14 @@ class Recorders {
   void flush();
   // The checkpoint's record: {"series": {name: {"rows": n}}, "samplers": {...}, "snapshots": [...]}.
   void describe_for_checkpoint(nlohmann::json& meta) const;
+  const RecorderWallTimes& wall_times() const { return wall_; }
 
  private:
   std::unique_ptr<CountingWriter> probes_, diagnostics_;
   std::optional<coupling::SnapshotWriter> snapshots_;
   IntervalSampler probe_clock_, diagnostic_clock_, snapshot_clock_;
   std::vector<double> probe_row_, diagnostic_row_;
+  RecorderWallTimes wall_;
 };
 
 }  // namespace coflume::run

@@ -26,6 +26,7 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <type_traits>
 
 namespace coflume::run {
 
@@ -95,9 +96,10 @@ class CoupledRun {
     const StopSignals signals;
     start_ = last_checkpoint_wall_ = Clock::now();
     const std::int64_t first_step = master_.steps_taken();
+    profile_ = {.fluid_before = fluid_->step_wall_times(), .first_step = first_step};
     try {
       if (!resumed_) recorders_->sample(*fluid_, 0.0);
-      while (master_.step()) {
+      while (timed(profile_.coupled_step_s, [&] { return master_.step(); })) {
         const double t_s = cosim::to_seconds(master_.time());
         recorders_->sample(*fluid_, t_s);
         if (!options_.quiet) progress.update(t_s, master_.steps_taken());
@@ -107,7 +109,7 @@ class CoupledRun {
         if (options_.stop_after_steps > 0 && !at_end &&
             master_.steps_taken() - first_step >= options_.stop_after_steps)
           return stop(RunStatus::stopped, 0);
-        if (!at_end && checkpoint_due(t_s)) write_checkpoint_now();
+        if (!at_end && checkpoint_due(t_s)) timed(profile_.checkpoints_s, [&] { write_checkpoint_now(); });
       }
     } catch (const std::exception& e) {
       fail(e);
@@ -200,6 +202,45 @@ class CoupledRun {
     manifest_["wall_s"] = r.wall_s;
     manifest_["mean_dt_s"] = r.mean_dt_s;
     manifest_["particle_steps_per_s"] = r.particle_steps_per_s;
+    manifest_["profile"] = profile_json();
+  }
+
+  // Where this invocation's wall time went (a resumed run profiles its own part only). The bare
+  // solver step is the share a benchmark of the step alone measures; everything else is what the
+  // run adds: monitors, the controller and the exchange (coupling), probes, diagnostics, snapshots,
+  // checkpoints, and the loop itself (progress, signals).
+  json profile_json() const {
+    const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+    const FluidStepWallTimes fluid = fluid_->step_wall_times();
+    const RecorderWallTimes& rec = recorders_->wall_times();
+    const double solver = fluid.solver_step_s - profile_.fluid_before.solver_step_s;
+    const double monitors = fluid.monitors_s - profile_.fluid_before.monitors_s;
+    const double recorded = rec.probes_s + rec.diagnostics_s + rec.snapshots_s;
+    const double timed_parts = profile_.coupled_step_s + recorded + profile_.checkpoints_s;
+    const json phases{{"solver_step", solver},
+                      {"monitors", monitors},
+                      {"coupling", profile_.coupled_step_s - solver - monitors},
+                      {"probes", rec.probes_s},
+                      {"diagnostics", rec.diagnostics_s},
+                      {"snapshots", rec.snapshots_s},
+                      {"checkpoints", profile_.checkpoints_s},
+                      {"loop", wall - timed_parts}};
+    return {{"wall_s", wall},
+            {"steps", master_.steps_taken() - profile_.first_step},
+            {"phases_s", phases},
+            {"run_over_bare_step", solver > 0.0 ? wall / solver : 0.0}};
+  }
+
+  // Runs `body`, adding its wall time to `seconds`; returns what it returns.
+  template <class F>
+  static std::invoke_result_t<F&> timed(double& seconds, F&& body) {
+    const auto start = Clock::now();
+    struct Add {
+      double& seconds;
+      Clock::time_point start;
+      ~Add() { seconds += std::chrono::duration<double>(Clock::now() - start).count(); }
+    } add{seconds, start};
+    return body();
   }
 
   // A stop request (SIGINT/SIGTERM, or stop_after_steps): final checkpoint, then a clean end.
@@ -207,7 +248,7 @@ class CoupledRun {
     RunResult r;
     r.status = status;
     r.signal = signal;
-    r.checkpoint_written = write_checkpoint_now();
+    r.checkpoint_written = timed(profile_.checkpoints_s, [&] { return write_checkpoint_now(); });
     recorders_->flush();
     record_timings(r);
     manifest_["status"] = status == RunStatus::interrupted ? "interrupted" : "stopped";
@@ -258,6 +299,11 @@ class CoupledRun {
   CountingWriter* exchange_ = nullptr;  // owned by the master
   IntervalSampler checkpoint_clock_;
   bool resumed_;
+  struct Profile {
+    double coupled_step_s = 0.0, checkpoints_s = 0.0;
+    FluidStepWallTimes fluid_before;  // what the fluid spent before the loop (settling is not profiled)
+    std::int64_t first_step = 0;
+  } profile_;
   bool checkpoints_possible_ = true;
   int threads_ = 1;
   std::string scene_crc32_;

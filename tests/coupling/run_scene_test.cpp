@@ -54,6 +54,19 @@ TEST(RunScene, WritesSceneCopyManifestSeriesAndSnapshots) {
   EXPECT_EQ(m["machine"]["simd_lanes"],
             sph::fastest_lane_width() == sph::LaneWidth::avx512 ? "AVX-512" : "AVX2");
   EXPECT_GT(m["machine"]["logical_cores"].get<int>(), 0);
+  // The profile: every phase non-negative, the parts adding up to the wall time, the bare step a
+  // part of it (a phase timed twice or not at all would break one of these).
+  const auto& profile = m.at("profile");
+  EXPECT_EQ(profile["steps"], r.steps);
+  double sum = 0.0;
+  for (const auto& [name, seconds] : profile["phases_s"].items()) {
+    EXPECT_GE(seconds.get<double>(), 0.0) << name;
+    sum += seconds.get<double>();
+  }
+  EXPECT_NEAR(sum, profile["wall_s"].get<double>(), 1e-9);
+  EXPECT_GT(profile["phases_s"]["solver_step"].get<double>(), 0.0);
+  EXPECT_GT(profile["phases_s"]["probes"].get<double>(), 0.0);
+  EXPECT_GE(profile["run_over_bare_step"].get<double>(), 1.0);
   const io::TimeSeries probes = io::read_csv_time_series(out / "probes.csv");
   ASSERT_EQ(probes.names.size(), 2u);
   EXPECT_EQ(probes.names[0], "eta_mid_m");
