@@ -3,12 +3,15 @@
 #include "wavemaker/linear_flume.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
 #include "wavemaker/reflection_coefficient.hpp"
+#include "wavemaker/wave_spectrum.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace coflume::wavemaker {
 
@@ -140,4 +143,88 @@ BiasDriftResult run_held_bias_drift(const PistonControllerConfig& controller_con
   return r;
 }
 
+std::optional<KhBand> reflection_band(const PistonController& controller, double limit) {
+  const double d = controller.config().depth_m, g = controller.config().gravity_m_per_s2;
+  const auto reflection = [&](double kh) {
+    return analytic_reflection(controller, angular_frequency_rad_per_s(kh / d, d, g), 0.0);
+  };
+  constexpr double lo = 0.02, hi = 4.0, step = 0.01;
+  const int n = static_cast<int>(std::lround((hi - lo) / step)) + 1;
+  std::vector<double> r(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) r[static_cast<std::size_t>(i)] = reflection(lo + step * i);
+  const auto best = static_cast<int>(std::min_element(r.begin(), r.end()) - r.begin());
+  if (r[static_cast<std::size_t>(best)] > limit) return std::nullopt;
+  int a = best, b = best;
+  while (a > 0 && r[static_cast<std::size_t>(a - 1)] <= limit) --a;
+  while (b + 1 < n && r[static_cast<std::size_t>(b + 1)] <= limit) ++b;
+  return KhBand{lo + step * a, lo + step * b};
+}
+
+std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& config) {
+  if (config.absorption.filter == "none") return std::nullopt;
+  const auto& gen = config.generation;
+  const bool regular = gen.signal == "regular" || gen.signal == "regular_second_order";
+  const bool spectrum = gen.signal == "jonswap" || gen.signal == "pierson_moskowitz";
+  if (!regular && !spectrum) return std::nullopt;
+  PistonControllerConfig analysed = config;
+  analysed.generation = GenerationConfig{};
+  analysed.generation.signal = "none";
+  const PistonController controller(analysed);
+  const double d = config.depth_m, g = config.gravity_m_per_s2;
+  const auto kh_of = [&](double f_hz) { return wave_number_per_m(2.0 * std::numbers::pi * f_hz, d, g) * d; };
+  const auto reflection_at = [&](double f_hz) {
+    return analytic_reflection(controller, 2.0 * std::numbers::pi * f_hz, 0.0);
+  };
+  AbsorptionCheck c;
+  if (regular) {
+    const double f = 1.0 / gen.period_s;
+    c.kh_lo = c.kh_hi = kh_of(f);
+    c.worst_reflection = reflection_at(f);
+  } else {
+    const double tp = gen.peak_period_s, gamma = gen.signal == "jonswap" ? gen.peak_enhancement : 1.0;
+    const double f_lo = std::isnan(gen.min_frequency_hz) ? 0.5 / tp : gen.min_frequency_hz;
+    const double f_hi = std::isnan(gen.max_frequency_hz) ? 3.0 / tp : gen.max_frequency_hz;
+    const double peak = jonswap_shape(1.0 / tp, tp, gamma);
+    double f_first = 0.0, f_last = 0.0;
+    constexpr int bins = 400;
+    for (int i = 0; i <= bins; ++i) {
+      const double f = f_lo + (f_hi - f_lo) * i / bins;
+      if (jonswap_shape(f, tp, gamma) < 0.05 * peak) continue;
+      if (f_first == 0.0) f_first = f;
+      f_last = f;
+      c.worst_reflection = std::max(c.worst_reflection, reflection_at(f));
+    }
+    c.kh_lo = kh_of(f_first);
+    c.kh_hi = kh_of(f_last);
+    SpectralBand band;
+    band.lo_over_fp = f_lo * tp;
+    band.hi_over_fp = f_hi * tp;
+    c.bulk_reflection = spectrum_weighted_reflection(reflection_at, tp, gamma, band);
+  }
+  constexpr double limit = 0.05;
+  c.band = reflection_band(controller, limit);
+  if (!c.band) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "absorption filter %s reflects more than %.0f %% at every kh of 0.02-4 with this gauge and drift "
+                  "loop",
+                  config.absorption.filter.c_str(), 100 * limit);
+    c.warning = text;
+  } else if (c.kh_lo < c.band->lo || c.kh_hi > c.band->hi) {
+    char kh[64], text[320];
+    if (c.kh_lo == c.kh_hi) {
+      std::snprintf(kh, sizeof kh, "kh %.3g", c.kh_lo);
+    } else {
+      std::snprintf(kh, sizeof kh, "kh %.3g-%.3g", c.kh_lo, c.kh_hi);
+    }
+    std::snprintf(text, sizeof text,
+                  "the wave's %s leaves the band kh %.2f-%.2f where absorption filter %s (with this gauge and drift "
+                  "loop) reflects at most %.0f %%: |R| up to %.1f %% there",
+                  kh, c.band->lo, c.band->hi, config.absorption.filter.c_str(), 100 * limit, 100 * c.worst_reflection);
+    c.warning = text;
+  }
+  return c;
+}
+
 }  // namespace coflume::wavemaker
+

@@ -11,6 +11,9 @@
 
 #include "wavemaker/piston_controller.hpp"
 
+#include <optional>
+#include <string>
+
 namespace coflume::wavemaker {
 
 // |R| at omega for the controller's loop gain; step_s > 0 includes coupling_hold_factor(omega, step_s).
@@ -37,6 +40,28 @@ struct PacketExperimentResult {
 
 PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller,
                                              const PacketExperimentConfig& experiment);
+
+// The kh band around the best-absorbed kh where the analytic |R| (continuous loop, the controller as
+// configured: its filter, gauge distance and drift loop) stays at or below `limit`, on a grid of kh
+// 0.02..4 (step 0.01). Empty when no kh of the grid meets the limit.
+struct KhBand {
+  double lo, hi;
+};
+std::optional<KhBand> reflection_band(const PistonController& controller, double limit);
+
+// What `flume check` says about a scene's absorption: the analytic |R| (continuous loop) at the kh of
+// the generated wave (regular: its period; jonswap/pierson_moskowitz: the kh range where the spectrum
+// is above 5 % of its peak, the worst |R| there and the spectrum-weighted K_r), the band where |R| <=
+// 5 %, and a warning when the wave leaves that band. Empty for a filter "none" or a signal without a
+// frequency (none, from_file).
+struct AbsorptionCheck {
+  double kh_lo = 0.0, kh_hi = 0.0;   // the wave's kh (equal for a regular wave)
+  double worst_reflection = 0.0;     // the largest |R| over them
+  double bulk_reflection = -1.0;     // spectrum-weighted K_r (spectra only; -1 otherwise)
+  std::optional<KhBand> band;        // |R| <= 5 %
+  std::string warning;               // empty when the wave lies in the band
+};
+std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& controller);
 
 // Drift under a constant gauge bias, feedback model (a) of docs/theory.md section 3: the controller
 // alone (generation off), its measured elevation held at bias_m for duration_s in steps of step_s

@@ -2,6 +2,7 @@
 
 #include "sph/core/rate_evaluation.hpp"
 #include "sph/fluid.hpp"
+#include "wavemaker/absorption_experiment.hpp"
 
 #include <fmt/format.h>
 
@@ -75,6 +76,30 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   return s;
 }
 
+namespace {
+
+// The controller line and, for an absorbing controller with a wave of known frequency, what its
+// absorption gives at that wave (wavemaker::check_absorption) and a warning outside its band.
+std::string controller_lines(const scene::Scene& scene) {
+  if (!scene.controller) return "";
+  const auto& c = *scene.controller;
+  std::string out = fmt::format("controller:     generation {}, absorption {}, drift {}\n", c.generation.signal,
+                                c.absorption.filter, c.drift.method);
+  const auto check = wavemaker::check_absorption(c);
+  if (!check) return out;
+  const std::string kh = check->kh_lo == check->kh_hi ? fmt::format("kh {:.3g}", check->kh_lo)
+                                                      : fmt::format("kh {:.3g}-{:.3g}", check->kh_lo, check->kh_hi);
+  out += fmt::format("absorption:     |R| {} {:.1f} % at the wave's {}", check->kh_lo == check->kh_hi ? "=" : "<=",
+                     100 * check->worst_reflection, kh);
+  if (check->bulk_reflection >= 0.0) out += fmt::format(", spectrum-weighted K_r {:.1f} %", 100 * check->bulk_reflection);
+  if (check->band) out += fmt::format("; |R| <= 5 % for kh {:.2f}-{:.2f}", check->band->lo, check->band->hi);
+  out += " (analytic, continuous loop, docs/wavemaker.md)\n";
+  if (!check->warning.empty()) out += "WARNING:        " + check->warning + "\n";
+  return out;
+}
+
+}  // namespace
+
 std::string format_linear_summary(const scene::Scene& scene) {
   const scene::LinearFlumeRequest& l = scene.linear;
   std::string out;
@@ -83,11 +108,7 @@ std::string format_linear_summary(const scene::Scene& scene) {
                      "end time {:g} s\n", l.depth_m, l.length_m, l.mode_count, scene.end_time_s);
   out += fmt::format("time step:      at most {:g} s -> at least {:.0f} communication steps\n", l.max_step_s,
                      std::ceil(scene.end_time_s / l.max_step_s));
-  if (scene.controller) {
-    const auto& c = *scene.controller;
-    out += fmt::format("controller:     generation {}, absorption {}, drift {}\n", c.generation.signal,
-                       c.absorption.filter, c.drift.method);
-  }
+  out += controller_lines(scene);
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   return out;
@@ -122,6 +143,7 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                        s.assumed_particle_steps_per_s / s.threads / 1e6, s.lanes,
                        s.timing_note.empty() ? "not timed here" : "timing stopped: " + s.timing_note);
   }
+  out += controller_lines(scene);
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   return out;

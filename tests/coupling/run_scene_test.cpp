@@ -156,6 +156,20 @@ TEST(FlumeCommand, CheckPrintsParticleCountsAndExitsZero) {
   EXPECT_NE(text.find("active physics:"), std::string::npos) << text;
 }
 
+// `flume check` of an absorbing controller says what |R| the wave gets and warns when the wave leaves
+// the filter's band: the shipped JONSWAP flume (rational_fit order 1 with a fast folded drift loop)
+// spans kh 0.68-2.5, beyond the band where |R| <= 5 %.
+TEST(FlumeCommand, CheckReportsTheAbsorptionAtTheWaveAndWarnsOutsideTheFiltersBand) {
+  const fs::path out = fresh_dir("check_absorption.txt");
+  const std::string scene = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear_jonswap.yaml";
+  ASSERT_EQ(std::system((kFlume + " check " + scene + " > " + out.string() + " 2>&1").c_str()), 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("absorption:     |R| <= "), std::string::npos) << text;
+  EXPECT_NE(text.find("spectrum-weighted K_r"), std::string::npos) << text;
+  EXPECT_NE(text.find("WARNING:        the wave's kh 0.678-2.52 leaves the band"), std::string::npos) << text;
+}
+
 // flume --version names the commit the build came from (the checkout's own HEAD when built from one),
 // and the manifest records the same version and commit.
 TEST(FlumeCommand, VersionAndManifestNameTheCommit) {
