@@ -1,90 +1,122 @@
 #!/usr/bin/python3
-"""Fit the order-2 causal absorption filter G(s~)/sqrt(g/h) = (1 + n1 s~ + n2 s~^2)/(1 + d1 s~ + d2 s~^2)
-to the ideal gain omega/(c0 + i c_e) (gauge at the paddle, 400 evanescent modes) over kh in [0.05, 2].
-Objective: the largest |R| on the band; constraints (as penalties): Re G >= 0 on Omega in [1e-3, 1e3]
-(passivity), both poles with damping ratio >= 0.6, poles no faster than Omega = 10 and a high-frequency
-gain at most 2 sqrt(g/h). Nelder-Mead, numpy only. Prints the coefficients
-that wavemaker/absorption_filter.cpp uses, and the max |R| for kh <= 1.5 and kh <= 2.
-Run: /usr/bin/python3 scripts/fit_rational_absorption.py
-"""
-import numpy as np
+"""Fit a causal absorption filter G(s~)/sqrt(g/h) = N(s~)/D(s~), N(0) = D(0) = 1, deg N = deg D = order
+(2 or 4; s~ = s sqrt(h/g)), to the ideal gain omega/(c0 + i c_e) (gauge at the paddle, 400 evanescent
+modes) over kh in [0.05, 2].
 
-def kh_to_omega2(kh):  # Omega^2 = kh tanh kh (nondimensional, h = g = 1)
-    return kh * np.tanh(kh)
+Objective: the largest |R| on the band (docs/wavemaker.md section 2's re-reflection formula).
+Constraints, as penalties, that keep the filter usable in a loop with a noisy fluid:
+  - passivity: Re G >= 0 on Omega in [1e-3, 1e3] (a filter with Re G < 0 somewhere puts energy into
+    waves of that frequency: |R| > 1 there, and SPH noise has every frequency);
+  - every pole pair with damping ratio >= 0.6, no pole faster than Omega = 10;
+  - a high-frequency gain G(inf) <= 2 sqrt(g/h).
+D is built from stable factors (pole pairs (w, zeta) and, for odd orders, a real pole), so it is
+Hurwitz by construction. Optimiser: scipy's differential evolution (fixed seeds, so the result is
+reproducible) polished by Nelder-Mead.
+
+Prints the coefficients wavemaker/absorption_filter.cpp uses, max |R| for kh <= 1.5 and kh <= 2, and
+the filter's poles, smallest Re G and largest |G|.
+Run: /usr/bin/python3 scripts/fit_rational_absorption.py --order 4   (a few minutes per seed)
+"""
+import argparse
+
+import numpy as np
+from scipy.optimize import differential_evolution, minimize
+
 
 def evanescent_sum(Om2, modes=400):
-    total = 0.0
-    for n in range(1, modes + 1):
-        lo, hi = 0.0, np.pi / 2
-        for _ in range(200):
-            eps = 0.5 * (lo + hi)
-            if (n * np.pi - eps) * np.tan(eps) > Om2: hi = eps
-            else: lo = eps
-        u = n * np.pi - 0.5 * (lo + hi)
-        total += 4 * np.sin(u) ** 2 / (np.sin(2 * u) + 2 * u)
-    return total
+    """c_e = sum_n 4 sin^2(u_n)/(sin 2u_n + 2u_n), u_n = k_n h, with Omega^2 = -u_n tan(u_n)."""
+    n = np.arange(1, modes + 1)
+    lo, hi = np.zeros(modes), np.full(modes, np.pi / 2)
+    for _ in range(100):  # bisection for eps = n pi - u in (0, pi/2): (n pi - eps) tan(eps) = Omega^2
+        eps = 0.5 * (lo + hi)
+        above = (n * np.pi - eps) * np.tan(eps) > Om2
+        hi, lo = np.where(above, eps, hi), np.where(above, lo, eps)
+    u = n * np.pi - 0.5 * (lo + hi)
+    return np.sum(4 * np.sin(u) ** 2 / (np.sin(2 * u) + 2 * u))
 
-kh = np.linspace(0.05, 2.0, 80)
-Om = np.sqrt(kh_to_omega2(kh))
-c0 = 4 * np.sinh(kh) ** 2 / (np.sinh(2 * kh) + 2 * kh)
-ce = np.array([evanescent_sum(o * o) for o in Om])
-Om_wide = np.logspace(-3, 3, 600)
 
-def gain(p, s):
-    n1, n2, d1, d2 = p
-    return (1 + n1 * s + n2 * s * s) / (1 + d1 * s + d2 * s * s)
+KH = np.linspace(0.05, 2.0, 120)
+OM = np.sqrt(KH * np.tanh(KH))  # Omega = omega sqrt(h/g)
+C0 = 4 * np.sinh(KH) ** 2 / (np.sinh(2 * KH) + 2 * KH)
+CE = np.array([evanescent_sum(o * o) for o in OM])
+OM_WIDE = np.logspace(-3, 3, 600)
+MIN_ZETA, MAX_POLE, MAX_HIGH_GAIN = 0.6, 10.0, 2.0
 
-def refl(p):
-    G = gain(p, 1j * Om)
-    return np.abs((Om - G * (c0 + 1j * ce)) / (Om + G * (c0 - 1j * ce)))
 
-def objective(p):
-    n1, n2, d1, d2 = p
-    if d2 <= 0 or d1 <= 0 or n2 < 0:
-        return 10.0
-    zeta = d1 / (2 * np.sqrt(d2))
-    pen = 0.0
-    if zeta < 0.6: pen += 10 * (0.6 - zeta)
-    # Keep the filter proper with a bounded high-frequency gain (noise, sampled-data margin):
-    # poles no faster than Omega = 10 (d2 >= 0.01) and G(inf)/sqrt(g/h) = n2/d2 <= 2.
-    if d2 < 0.01: pen += 10 * (0.01 - d2) + 1.0
-    if n2 / d2 > 2.0: pen += 10 * (n2 / d2 - 2.0)
-    re = gain(p, 1j * Om_wide).real
-    if re.min() < 0: pen += 10 * (-re.min())
-    return refl(p).max() + pen
+def polynomials(x, order):
+    """x = [log w, zeta] per pole pair, [log p] for a real pole, then N's coefficients 1..order."""
+    D, i = np.array([1.0]), 0
+    for _ in range(order // 2):
+        w, z = np.exp(x[i]), x[i + 1]
+        D = np.convolve(D, [1.0, 2 * z / w, 1 / w ** 2])
+        i += 2
+    if order % 2:
+        D = np.convolve(D, [1.0, 1 / np.exp(x[i])])
+        i += 1
+    N = np.concatenate([[1.0], x[i:i + order]])
+    return N, D
 
-def nelder_mead(f, x0, step=0.1, iters=6000):
-    n = len(x0)
-    pts = [np.array(x0, float)] + [np.array(x0, float) + step * np.eye(n)[i] for i in range(n)]
-    vals = [f(p) for p in pts]
-    for _ in range(iters):
-        order = np.argsort(vals); pts = [pts[i] for i in order]; vals = [vals[i] for i in order]
-        centroid = np.mean(pts[:-1], axis=0)
-        xr = centroid + (centroid - pts[-1]); fr = f(xr)
-        if fr < vals[0]:
-            xe = centroid + 2 * (centroid - pts[-1]); fe = f(xe)
-            pts[-1], vals[-1] = (xe, fe) if fe < fr else (xr, fr)
-        elif fr < vals[-2]:
-            pts[-1], vals[-1] = xr, fr
-        else:
-            xc = centroid + 0.5 * (pts[-1] - centroid); fc = f(xc)
-            if fc < vals[-1]: pts[-1], vals[-1] = xc, fc
-            else:
-                pts = [pts[0] + 0.5 * (p - pts[0]) for p in pts]; vals = [f(p) for p in pts]
-    i = int(np.argmin(vals)); return pts[i], vals[i]
 
-best = None
-for x0 in ([0.8, 0.1, 1.06, 0.1], [1.2, 0.3, 1.5, 0.5], [0.5, 0.05, 0.8, 0.2], [1.5, 0.5, 1.8, 0.8]):
-    p, v = nelder_mead(objective, x0)
-    p, v = nelder_mead(objective, p, step=0.02)
-    if best is None or v < best[1]: best = (p, v)
-p = best[0]
-p = np.round(p, 5)
-R = refl(p)
-print("n1 n2 d1 d2 =", " ".join(f"{x:.5f}" for x in p))
-print("zeta =", p[2] / (2 * np.sqrt(p[3])))
-print("max|R| kh<=1.5:", R[kh <= 1.5].max(), " kh<=2:", R.max())
-g1 = [0.80904, 0.0, 1.06448, 0.0]
-R1 = np.abs((Om - gain(g1, 1j*Om) * (c0 + 1j*ce)) / (Om + gain(g1, 1j*Om) * (c0 - 1j*ce)))
-print("G1 max|R| kh<=1.5:", R1[kh <= 1.5].max(), " kh<=2:", R1.max())
-print("min Re G (Omega 1e-3..1e3):", gain(p, 1j * Om_wide).real.min())
+def gain(N, D, s):
+    return np.polyval(N[::-1], s) / np.polyval(D[::-1], s)
+
+
+def reflection(N, D):
+    G = gain(N, D, 1j * OM)
+    return np.abs((OM - G * (C0 + 1j * CE)) / (OM + G * (C0 - 1j * CE)))
+
+
+def objective(x, order):
+    N, D = polynomials(x, order)
+    penalty, i = 0.0, 0
+    for _ in range(order // 2):
+        w, z = np.exp(x[i]), x[i + 1]
+        penalty += 10 * max(0.0, MIN_ZETA - z) + 10 * max(0.0, w - MAX_POLE)
+        i += 2
+    if order % 2:
+        penalty += 10 * max(0.0, np.exp(x[i]) - MAX_POLE)
+    penalty += 10 * max(0.0, abs(N[-1] / D[-1]) - MAX_HIGH_GAIN)
+    penalty += 10 * max(0.0, -gain(N, D, 1j * OM_WIDE).real.min())
+    return reflection(N, D).max() + penalty
+
+
+def fit(order, seeds):
+    bounds = []
+    for _ in range(order // 2):
+        bounds += [(np.log(0.3), np.log(MAX_POLE)), (MIN_ZETA, 1.5)]
+    if order % 2:
+        bounds += [(np.log(0.3), np.log(MAX_POLE))]
+    bounds += [(-5.0, 5.0)] * order
+    best = None
+    for seed in seeds:
+        r = differential_evolution(objective, bounds, args=(order,), seed=seed, maxiter=3000, popsize=30,
+                                   tol=1e-10, polish=False)
+        r = minimize(objective, r.x, args=(order,), method="Nelder-Mead",
+                     options=dict(maxiter=40000, xatol=1e-10, fatol=1e-12))
+        print(f"seed {seed}: objective {r.fun:.6f}", flush=True)
+        if best is None or r.fun < best.fun:
+            best = r
+    return polynomials(best.x, order)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--order", type=int, default=4, choices=[2, 3, 4])
+    parser.add_argument("--seeds", type=int, default=4, help="differential-evolution seeds 0..N-1 (best kept)")
+    args = parser.parse_args()
+    N, D = fit(args.order, range(args.seeds))
+    R = reflection(N, D)
+    G = gain(N, D, 1j * OM_WIDE)
+    poles = np.roots(D[::-1])
+    print(f"order {args.order}")
+    print("numerator   (ascending):", ", ".join(f"{c:.5f}" for c in N))
+    print("denominator (ascending):", ", ".join(f"{c:.5f}" for c in D))
+    print(f"max |R| kh <= 1.5: {R[KH <= 1.5].max():.4f}   kh <= 2: {R.max():.4f}")
+    print("poles:", ", ".join(f"{p:.4f}" for p in poles), " damping:", ", ".join(f"{-p.real / abs(p):.3f}" for p in poles))
+    print(f"smallest Re G/K {G.real.min():.5f}, largest |G|/K {np.abs(G).max():.4f}, G(inf)/K {N[-1] / D[-1]:.4f}")
+    g1 = reflection(np.array([1.0, 0.80904]), np.array([1.0, 1.06448]))  # docs/theory.md's G1, for comparison
+    print(f"G1 max |R| kh <= 1.5: {g1[KH <= 1.5].max():.4f}   kh <= 2: {g1.max():.4f}")
+
+
+if __name__ == "__main__":
+    main()

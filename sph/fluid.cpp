@@ -119,7 +119,12 @@ void Fluid::step(double dt_s) {
   }
 }
 
-const StepWallTimes& Fluid::step_wall_times() const { return impl_->wall; }
+StepWallTimes Fluid::step_wall_times() const {
+  StepWallTimes t = impl_->wall;
+  t.rates_s = impl_->state.phase_wall.rates_s;
+  t.neighbour_lists_s = impl_->state.phase_wall.neighbour_lists_s;
+  return t;
+}
 
 std::span<const std::uint8_t> Fluid::last_good_state() const { return impl_->good_bytes; }
 std::int64_t Fluid::last_good_step() const { return impl_->good_step; }

@@ -66,8 +66,10 @@ struct Diagnostics {
 // Wall time spent inside Fluid::step since construction, for a run's profile (not part of the state:
 // a restored fluid keeps counting from its own start).
 struct StepWallTimes {
-  double state_step_s = 0.0;  // FluidState::step: the bare SPH step
-  double monitors_s = 0.0;    // the monitors after each step and the last good state they keep
+  double state_step_s = 0.0;     // FluidState::step: the bare SPH step, of which
+  double rates_s = 0.0;          //   the rate evaluations (pair sums, wall model, time-step limits)
+  double neighbour_lists_s = 0.0;  //   the cell sorts and thread splits
+  double monitors_s = 0.0;       // the monitors after each step and the last good state they keep
 };
 
 class Fluid {
@@ -85,7 +87,7 @@ class Fluid {
   void set_paddle_motion(const PaddleMotion& start, const PaddleMotion& end);
   double stable_time_step() const;
   void step(double dt_s);
-  const StepWallTimes& step_wall_times() const;
+  StepWallTimes step_wall_times() const;
 
   double time_s() const;
   std::int64_t steps() const;

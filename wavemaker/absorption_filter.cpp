@@ -3,6 +3,7 @@
 #include "wavemaker/registry.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace coflume::wavemaker {
@@ -21,6 +22,13 @@ constexpr double kG1B1 = 0.80904;
 // Omega = 10 and G(inf) <= 2 sqrt(g/h). Max |R| 4.42 % for kh <= 2 (G1: 6.54 %). Ascending in s~.
 constexpr double kG2N[] = {1.0, 0.24663, 0.08971};
 constexpr double kG2D[] = {1.0, 0.41570, 0.04485};
+
+// Fourth-order fit (ours; `scripts/fit_rational_absorption.py --order 4`, scipy's differential
+// evolution, the same band and constraints as order 2; three seeds agree): max |R| 2.74 % for kh <= 2;
+// poles damped 0.60 (pair at |Omega| 2.49) and two real ones (Omega 2.27, 0.33); Re G >= 0.318
+// sqrt(g/h) everywhere; |G| <= 2 sqrt(g/h). Ascending in s~.
+constexpr double kG4N[] = {1.0, 3.65988, 2.87896, 0.99931, 0.43071};
+constexpr double kG4D[] = {1.0, 3.94540, 3.16374, 1.20295, 0.21536};
 
 std::vector<double> multiply(const std::vector<double>& p, const std::vector<double>& q) {
   std::vector<double> r(p.size() + q.size() - 1, 0.0);
@@ -52,8 +60,10 @@ std::complex<double> RationalFunction::operator()(std::complex<double> s) const 
 
 RationalFunction rational_fit_coefficients(int order) {
   if (order == 1) return {{1.0, kG1B1}, {1.0, kG1A1}};
-  if (order == 2) return {{kG2N[0], kG2N[1], kG2N[2]}, {kG2D[0], kG2D[1], kG2D[2]}};
-  throw std::invalid_argument("wavemaker: absorption.rational_fit_order must be 1 or 2, got " + std::to_string(order));
+  if (order == 2) return {{std::begin(kG2N), std::end(kG2N)}, {std::begin(kG2D), std::end(kG2D)}};
+  if (order == 4) return {{std::begin(kG4N), std::end(kG4N)}, {std::begin(kG4D), std::end(kG4D)}};
+  throw std::invalid_argument("wavemaker: absorption.rational_fit_order must be 1, 2 or 4, got " +
+                              std::to_string(order));
 }
 
 AbsorptionFilter::AbsorptionFilter(const AbsorptionConfig& config, double depth_m, double gauge_distance_m,

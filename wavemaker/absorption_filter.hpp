@@ -8,7 +8,7 @@
 //   none                no absorption (G = 0)
 //   shallow_water_gain  G = sqrt(g/h), the kh -> 0 limit (the seed's model, DualSPHysics)
 //   rational_fit        a causal fit of the ideal gain omega/(c0 + i c_e); order 1 is docs/theory.md's G1
-//                       (1 + 0.80904 s~)/(1 + 1.06448 s~), order 2 our fit (docs/wavemaker.md)
+//                       (1 + 0.80904 s~)/(1 + 1.06448 s~), orders 2 and 4 our fits (docs/wavemaker.md)
 //   user_rational       the user's N and D coefficients (ascending powers of s~)
 // Optional gauge-distance compensation appends a first-order Pade delay of x_g / sqrt(g h): the
 // reflected wave reaches a gauge at x_g that much before it reaches the paddle.
@@ -27,8 +27,8 @@ namespace coflume::wavemaker {
 struct AbsorptionConfig {
   // Name from known_absorption_filters(). Default "rational_fit".
   std::string filter = "rational_fit";
-  // rational_fit only: 1 (docs/theory.md G1, fitted over kh 0.05..2) or 2 (our fit over kh 0.05..2).
-  // Default 1; bounds {1, 2}.
+  // rational_fit only: 1 (docs/theory.md G1, fitted over kh 0.05..2), 2 or 4 (our fits over kh
+  // 0.05..2: max |R| 4.42 % and 2.74 %). Default 1; one of {1, 2, 4}.
   int rational_fit_order = 1;
   // user_rational only: N(s~) = n0 + n1 s~ + ..., D(s~) = d0 + d1 s~ + ... (dimensionless, ascending
   // powers). Required for user_rational; deg N <= deg D <= 6, d0 != 0, all poles in the open left

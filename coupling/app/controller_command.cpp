@@ -192,7 +192,7 @@ void register_controller_command(CLI::App& app) {
   sub->add_option("--gravity-m-per-s2", c.gravity_m_per_s2, "gravity [m/s^2] (default 9.81)");
   sub->add_option("--gauge-distance-m", c.gauge_distance_m, "absorption gauge distance in front of the paddle [m] (default 0)");
   sub->add_option("--filter", c.absorption.filter, "none | shallow_water_gain | rational_fit | user_rational (default rational_fit)");
-  sub->add_option("--rational-fit-order", c.absorption.rational_fit_order, "rational_fit order 1 or 2 (default 1)");
+  sub->add_option("--rational-fit-order", c.absorption.rational_fit_order, "rational_fit order 1, 2 or 4 (default 1)");
   sub->add_option("--numerator", o->numerator, "user_rational N(s~) coefficients, ascending, comma-separated");
   sub->add_option("--denominator", o->denominator, "user_rational D(s~) coefficients, ascending, comma-separated");
   sub->add_flag("--compensate-gauge-distance", c.absorption.compensate_gauge_distance, "append the Pade gauge-delay compensation");

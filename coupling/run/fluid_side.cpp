@@ -99,8 +99,8 @@ class SphSide final : public FluidSide {
   }
   std::size_t size() const override { return particles_; }
   FluidStepWallTimes step_wall_times() const override {
-    const sph::StepWallTimes& t = fluid_->fluid().step_wall_times();
-    return {t.state_step_s, t.monitors_s};
+    const sph::StepWallTimes t = fluid_->fluid().step_wall_times();
+    return {t.state_step_s, t.rates_s, t.neighbour_lists_s, t.monitors_s};
   }
 
  private:

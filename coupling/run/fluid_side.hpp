@@ -20,8 +20,10 @@ namespace coflume::run {
 
 // Wall time the fluid spent in its own steps since it was built (for the run's profile).
 struct FluidStepWallTimes {
-  double solver_step_s = 0.0;  // the solver's bare step (FluidState::step for SPH)
-  double monitors_s = 0.0;     // the SPH monitors after each step
+  double solver_step_s = 0.0;    // the solver's bare step (FluidState::step for SPH), of which
+  double rates_s = 0.0;          //   the rate evaluations
+  double neighbour_lists_s = 0.0;  //   the neighbour lists (cell sorts, thread splits)
+  double monitors_s = 0.0;       // the SPH monitors after each step
 };
 
 class FluidSide {

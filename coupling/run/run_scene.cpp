@@ -225,9 +225,13 @@ class CoupledRun {
                       {"snapshots", rec.snapshots_s},
                       {"checkpoints", profile_.checkpoints_s},
                       {"loop", wall - timed_parts}};
+    const double rates = fluid.rates_s - profile_.fluid_before.rates_s;
+    const double lists = fluid.neighbour_lists_s - profile_.fluid_before.neighbour_lists_s;
+    const json solver_parts{{"rates", rates}, {"neighbour_lists", lists}, {"integration_and_paddle", solver - rates - lists}};
     return {{"wall_s", wall},
             {"steps", master_.steps_taken() - profile_.first_step},
             {"phases_s", phases},
+            {"solver_step_parts_s", solver_parts},
             {"run_over_bare_step", solver > 0.0 ? wall / solver : 0.0}};
   }
 

@@ -320,7 +320,9 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                     "none; shallow_water_gain: G = sqrt(g/h) (seed, DualSPHysics); rational_fit: "
                     "causal fit of the ideal gain; user_rational: your N(s~)/D(s~)")
           .integer("rational_fit_order", &wavemaker::AbsorptionConfig::rational_fit_order, 1,
-                   Bounds::closed(1, 2), "order of the fitted filter", {"rational_fit"})
+                   Bounds::closed(1, 4),
+                   "order of the fitted filter: 1 (max |R| 6.5 % for kh <= 2), 2 (4.4 %) or 4 (2.7 %)",
+                   {"rational_fit"})
           .reals("user_numerator", &wavemaker::AbsorptionConfig::user_numerator,
                  "N(s~) coefficients, ascending powers of s~ = s sqrt(h/g)", {"user_rational"})
           .reals("user_denominator", &wavemaker::AbsorptionConfig::user_denominator,

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -218,14 +219,33 @@ FluidState::FluidState(FluidSetup s)
   evaluate_rates_now();
 }
 
+namespace {
+// Adds the wall time of its scope to `seconds`.
+class ScopeWallTime {
+ public:
+  explicit ScopeWallTime(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeWallTime() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopeWallTime(const ScopeWallTime&) = delete;
+  ScopeWallTime& operator=(const ScopeWallTime&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
+
 void FluidState::update_neighbour_lists() {
+  const ScopeWallTime timed(phase_wall.neighbour_lists_s);
   sort_fluid_by_cell(model.grid, setup.domain, particles, fluid_cells, scratch, model.threads);
   sort_boundary_by_cell(model.grid, particles, boundary_cells, scratch, model.threads);
   split_among_threads(model.grid, fluid_cells, boundary_cells, model.boundary_in_sums(), model.threads,
                       split);
 }
 
-void FluidState::evaluate_rates_now() { limits = evaluate_rates(model, lists(), particles); }
+void FluidState::evaluate_rates_now() {
+  const ScopeWallTime timed(phase_wall.rates_s);
+  limits = evaluate_rates(model, lists(), particles);
+}
 
 void FluidState::place_paddle(const PaddleMotion& m, double acceleration_m_s2) {
   if (model.adami_walls) {

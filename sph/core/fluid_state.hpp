@@ -35,6 +35,10 @@ struct FluidState {
   double paddle_acceleration_m_s2 = 0.0;  // dU/dt with which they were evaluated (adami_walls' a_w)
   PaddleMotion next_start, next_end;  // motion for the next step
   bool motion_set = false;
+  // Wall time of the two costly phases since construction (a run's profile; not part of the state).
+  struct PhaseWallTimes {
+    double neighbour_lists_s = 0.0, rates_s = 0.0;
+  } phase_wall;
 
   explicit FluidState(FluidSetup s);
 

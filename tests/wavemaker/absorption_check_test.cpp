@@ -94,5 +94,20 @@ TEST(AbsorptionCheck, NothingToSayWithoutAbsorptionOrWithoutAFrequency) {
   EXPECT_FALSE(check_absorption(c).has_value());
 }
 
+// The fitted filters' largest |R| over kh 0.05-2 (gauge at the paddle, no drift loop, continuous loop)
+// as analytic_reflection computes it, against what scripts/fit_rational_absorption.py (numpy, its
+// own implementation of the same formula) reports for the coefficients: order 2 4.42 %, order 4
+// 2.74 %, each to the 0.01 % its printout rounds to; the fit of order 4 halves the reflection of
+// order 1 (6.54 %).
+TEST(AbsorptionCheck, FittedFiltersReflectWhatTheFitScriptReports) {
+  const double expected[] = {0.0654, 0.0442, 0.0, 0.0274};
+  for (int order : {1, 2, 4}) {
+    const PistonController ctrl = still("rational_fit", order);
+    double worst = 0.0;
+    for (int i = 0; i <= 390; ++i) worst = std::max(worst, reflection(ctrl, 0.05 + 0.005 * i));
+    EXPECT_NEAR(worst, expected[order - 1], 0.00011) << "order " << order;
+  }
+}
+
 }  // namespace
 }  // namespace coflume::wavemaker

@@ -46,7 +46,7 @@ std::complex<double> integrated_response(const AbsorptionFilter& f, double omega
 }
 
 TEST(FilterFrequencyResponse, RationalFitIntegratedByCvodeAndArkodeMatchesAnalyticGain) {
-  for (int order : {1, 2}) {
+  for (int order : {1, 2, 4}) {
     AbsorptionConfig cfg;
     cfg.filter = "rational_fit";
     cfg.rational_fit_order = order;
@@ -128,7 +128,7 @@ std::complex<double> discretised_gain(const AbsorptionFilter& f, double dt, doub
 TEST(FilterPassivity, DiscretisedFiltersArePositiveRealUpToNyquist) {
   // Oracle 4: Re G_d(e^{i theta}) >= 0 on 1e4 frequencies up to Nyquist, for T/100 .. T/400 steps of
   // the seed period (dt 1.3e-2 .. 3.3e-3 s) and a coarse 0.05 s step.
-  for (int order : {1, 2}) {
+  for (int order : {1, 2, 4}) {
     AbsorptionConfig cfg;
     cfg.filter = "rational_fit";
     cfg.rational_fit_order = order;

@@ -1,6 +1,7 @@
 // Oracle 6b: a narrow-band packet re-reflected by the absorbing paddle in the modal flume gives |R|
 // within 0.01 of the formula (with the coupling's hold) at dt = T/100 and within 0.005 at dt = T/400,
-// for kh 0.3 to 2, for the shallow-water gain and the one-state rational fit (gauge at the paddle).
+// for kh 0.3 to 2, for the shallow-water gain and the rational fits of order 1 and 4 (gauge at the
+// paddle).
 #include "wavemaker/absorption_experiment.hpp"
 
 #include <gtest/gtest.h>
@@ -8,10 +9,12 @@
 namespace coflume::wavemaker {
 namespace {
 
-void check_filter(const char* filter, double steps_per_period, double tolerance, double modes_per_depth) {
+void check_filter(const char* filter, double steps_per_period, double tolerance, double modes_per_depth,
+                  int order = 1) {
   PistonControllerConfig c;
   c.depth_m = 0.325;
   c.absorption.filter = filter;
+  c.absorption.rational_fit_order = order;
   c.drift.method = "none";
   for (double kh : {0.3, 0.6, 1.0, 1.5, 2.0}) {
     PacketExperimentConfig e;
@@ -31,6 +34,7 @@ TEST(PacketAbsorption, ShallowWaterGainAtT100) { check_filter("shallow_water_gai
 TEST(PacketAbsorption, ShallowWaterGainAtT400) { check_filter("shallow_water_gain", 400.0, 0.005, 200.0); }
 TEST(PacketAbsorption, RationalFitAtT100) { check_filter("rational_fit", 100.0, 0.01, 100.0); }
 TEST(PacketAbsorption, RationalFitAtT400) { check_filter("rational_fit", 400.0, 0.005, 200.0); }
+TEST(PacketAbsorption, RationalFitOrder4AtT400) { check_filter("rational_fit", 400.0, 0.005, 200.0, 4); }
 
 TEST(PacketAbsorption, PiDriftLoopAndGaugeDistanceAreInTheFormula) {
   // The PI high-pass (omega_c = omega/10, strong on purpose) and a gauge 5 cm out: still within 0.01.
