@@ -6,6 +6,7 @@
 #include "wavemaker/wave_spectrum.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <complex>
@@ -235,6 +236,51 @@ TEST(CliController, BadArgumentsExitNonZeroWithAMessageNamingTheOption) {
   const auto r = run_flume("controller --depth-m 0.325", out);  // --out is required
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+// scripts/controller_sweep.py: the designs come back ranked by their spectrum-weighted K_r, each with
+// the K_r and drift `flume controller` reports for it alone; an unstable design ranks last; a bad
+// design table stops the sweep naming the file and line before anything runs.
+TEST(CliController, ControllerSweepRanksDesignsByTheirOwnReportsAndFlagsTheUnstable) {
+  const fs::path out = fresh_dir("sweep");
+  fs::create_directories(out);
+  const fs::path table = out / "designs.csv";
+  std::ofstream(table) << "name,filter,rational-fit-order,drift,corner-period-s,damping-ratio,fold-period-s\n"
+                          "swg,shallow_water_gain,,pi_position_loop,,,\n"
+                          "g1,rational_fit,1,pi_position_loop,,,\n"
+                          "g4_folded,rational_fit,4,pi_position_loop,9.75,1.0,1.3\n";
+  const std::string script = std::string(COFLUME_SOURCE_DIR) + "/scripts/controller_sweep.py";
+  const std::string common = " --depth-m 0.325 --jonswap-tp-s 1.3 --kh-count 2 --flume " + kFlume;
+  const int rc = std::system(("/usr/bin/python3 " + script + " " + table.string() + common + " --out " +
+                              (out / "run").string() + " > " + (out / "log").string() + " 2>&1").c_str());
+  ASSERT_EQ(WEXITSTATUS(rc), 0);
+  std::ifstream in(out / "run" / "ranking.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::vector<double> k_r;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    names.push_back(cells.at(1));
+    k_r.push_back(std::stod(cells.at(3)));
+    // Each K_r is the one the design's own controller_spectral.json reports.
+    std::ifstream js(out / "run" / cells.at(1) / "controller_spectral.json");
+    const nlohmann::json spectral = nlohmann::json::parse(js);
+    EXPECT_NEAR(k_r.back(), spectral.at("K_r_with_hold").get<double>(), 1e-5 * k_r.back()) << cells.at(1);
+  }
+  ASSERT_EQ(names, (std::vector<std::string>{"g1", "swg", "g4_folded"}));  // G1 6 %, swg 11 %, unstable last
+  EXPECT_LT(k_r[0], k_r[1]);
+
+  std::ofstream(out / "bad.csv") << "name,filter\ng1,rational_fit\ng1,shallow_water_gain\n";
+  const int bad = std::system(("/usr/bin/python3 " + script + " " + (out / "bad.csv").string() + common + " --out " +
+                               (out / "bad_run").string() + " > " + (out / "bad_log").string() + " 2>&1").c_str());
+  EXPECT_NE(WEXITSTATUS(bad), 0);
+  std::ifstream bad_log(out / "bad_log");
+  const std::string text((std::istreambuf_iterator<char>(bad_log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("bad.csv:3: column 1: design name 'g1'"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out / "bad_run" / "g1"));
 }
 
 }  // namespace
