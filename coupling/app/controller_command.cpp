@@ -132,9 +132,15 @@ void run_controller(ControllerOptions o) {
                         "  \"peak_excursion_m\": {:.8f},\n  \"peak_time_s\": {:.3f},\n  \"end_position_m\": {:.8f}\n}}\n",
                         cfg.drift.method, bias_m, drift.step_s, drift.duration_s, drift.peak_m, drift.peak_time_s,
                         drift.end_m);
-      std::cout << fmt::format("a 1 mm gauge bias moves the paddle's mean up to {:.1f} mm (at {:.1f} s; {:.1f} mm after "
-                               "{:.0f} s; the controller alone, the worst case)\n",
-                               drift.peak_m * 1e3, drift.peak_time_s, drift.end_m * 1e3, drift.duration_s);
+      if (cfg.drift.method == "none") {
+        std::cout << fmt::format("a 1 mm gauge bias moves the paddle's mean without bound ({:.1f} mm after {:.0f} s; "
+                                 "no drift correction)\n",
+                                 drift.end_m * 1e3, drift.duration_s);
+      } else {
+        std::cout << fmt::format("a 1 mm gauge bias moves the paddle's mean up to {:.1f} mm (at {:.1f} s; {:.1f} mm "
+                                 "after {:.0f} s; the controller alone, the worst case)\n",
+                                 drift.peak_m * 1e3, drift.peak_time_s, drift.end_m * 1e3, drift.duration_s);
+      }
     }
 
     const auto measured_path = std::filesystem::path(o.out_dir) / "controller_measured.csv";
