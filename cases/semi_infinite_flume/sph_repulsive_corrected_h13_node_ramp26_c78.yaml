@@ -16,7 +16,8 @@ description: >
 # semi_infinite_analyse.py --from-s 28; 55 s leaves 20.8 periods.
 end_time_s: 55.0
 geometry:
-  # The wall at 5.865 m (docs/coupling.md, "Where the paddle gauge sits"): eta_mean(x) =
+  # The wall at 5.865 m (docs/studies/2026-12-24-semi-infinite-flume-coupling-experiments.md,
+  # "Where the paddle gauge sits"): eta_mean(x) =
   # (A^2 k / 4) coth(2kh) cos(2k(L - x)) + c is +5.9 mm at the gauge with the wall at 6.0 m and
   # 0.0 mm here (c keeps the volume; k = 3.109 1/m). The linear absorber reads that mean level as a
   # slow reflected wave; here there is none to read. Both lists replace the base's whole; the domain
