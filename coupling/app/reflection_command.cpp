@@ -5,12 +5,19 @@
 // records (wavemaker/analysis/spectral_separation.hpp), for irregular seas: RUN_DIR/
 // reflection_spectrum.csv (f_hz, S_incident_m2_per_hz, S_reflected_m2_per_hz, R, singular), the bulk
 // figures in reflection.json and reflection_spectrum.png (scripts/plot_reflection_spectrum.py).
+// `flume reflection RUN_DIR --absorber`: the absorbing paddle's own R(f) from the run's exchange
+// record (the paddle gauge and the paddle displacement) and the scene's generation signal
+// (wavemaker/analysis/absorber_reflection.hpp), beside the design's analytic |R| with the coupling
+// hold: RUN_DIR/absorber_reflection.csv and absorber_reflection.json.
 #include "coupling/app/commands.hpp"
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/atomic_file.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
+#include "wavemaker/absorption_experiment.hpp"
+#include "wavemaker/analysis/absorber_reflection.hpp"
 #include "wavemaker/analysis/spectral_separation.hpp"
+#include "wavemaker/generation_signal.hpp"
 #include "wavemaker/analysis/wave_separation.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
 
@@ -37,6 +44,7 @@ struct ReflectionArgs {
   std::vector<std::string> gauges;
   double from_s = 0.0, to_s = 0.0;
   bool spectral = false;
+  bool absorber = false;
   double segment_s = 0.0;
   std::vector<double> band_hz;
   std::string plot_script;
@@ -164,6 +172,87 @@ nlohmann::json analyse_spectral(const ReflectionArgs& a) {
           {"spectrum_csv", "reflection_spectrum.csv"}};
 }
 
+// --absorber: the exchange record's gauge (the one fluid.* column) and paddle displacement resampled
+// onto their median step, the target displacement from the scene's generation signal at the same
+// times, R(f) per bin, and the design's analytic |R| (continuous and with the hold at that step).
+nlohmann::json analyse_absorber(const ReflectionArgs& a) {
+  namespace fs = std::filesystem;
+  const fs::path dir = a.run_dir;
+  const scene::Scene s = scene::load_scene((dir / "scene.yaml").string());
+  if (!s.controller) throw std::invalid_argument("the run's scene has no built-in controller to analyse");
+  const auto& c = *s.controller;
+  if (c.absorption.filter == "none") throw std::invalid_argument("the run's controller does not absorb (filter none)");
+  const io::TimeSeries series = io::read_csv_time_series(dir / "exchange.csv");
+  std::string gauge;
+  for (const auto& n : series.names)
+    if (n.rfind("fluid.", 0) == 0) gauge = n;
+  if (gauge.empty()) throw std::invalid_argument("exchange.csv has no fluid.* column (the paddle gauge)");
+  const std::vector<double>& t = series.t_s;
+  const double from_s = std::max(a.from_s, t.front());
+  const double to_s = a.to_s > 0.0 ? std::min(a.to_s, t.back()) : t.back();
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > from_s && t[i] <= to_s) steps.push_back(t[i] - t[i - 1]);
+  if (steps.size() < 64) throw std::invalid_argument("the window holds fewer than 64 exchange rows");
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double dt = steps[steps.size() / 2];
+  const auto count = static_cast<std::size_t>(std::floor((to_s - from_s) / dt + 1e-9)) + 1;
+  const std::vector<double> eta = wavemaker::resample_uniform(t, series.column(gauge), from_s, dt, count);
+  const std::vector<double> x = wavemaker::resample_uniform(t, series.column("controller.paddle_x_m"), from_s, dt, count);
+  const auto signal = wavemaker::make_generation_signal(c.generation, {c.depth_m, c.gauge_distance_m, c.gravity_m_per_s2});
+  std::vector<double> x_target(count);
+  for (std::size_t i = 0; i < count; ++i) x_target[i] = signal->at(from_s + static_cast<double>(i) * dt).position_m;
+
+  wavemaker::AbsorberReflectionOptions o;
+  o.depth_m = c.depth_m;
+  o.gauge_distance_m = c.gauge_distance_m;
+  o.gravity_m_s2 = c.gravity_m_per_s2;
+  o.segment_s = a.segment_s;
+  const wavemaker::AbsorberReflection r = wavemaker::absorber_reflection(eta, x, x_target, dt, o);
+
+  auto analysed = c;
+  analysed.generation = wavemaker::GenerationConfig{};
+  analysed.generation.signal = "none";
+  const wavemaker::PistonController design(analysed);
+  std::string csv = "f_hz,kh,S_incoming_m2_per_hz,S_outgoing_m2_per_hz,R,R_analytic_with_hold,R_analytic_continuous,singular\n";
+  double m_in = 0.0, m_analytic = 0.0, worst_difference = 0.0, peak = 0.0;
+  for (const auto& b : r.bins)
+    if (!b.singular) peak = std::max(peak, b.s_incoming_m2_per_hz);
+  for (const auto& b : r.bins) {
+    const double omega = 2.0 * std::numbers::pi * b.f_hz;
+    const double held = wavemaker::analytic_reflection(design, omega, dt);
+    const double continuous = wavemaker::analytic_reflection(design, omega, 0.0);
+    csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.f_hz, b.kh, b.s_incoming_m2_per_hz, b.s_outgoing_m2_per_hz,
+                       b.reflection, held, continuous, b.singular ? 1 : 0);
+    if (b.singular || b.s_incoming_m2_per_hz < o.bulk_threshold * peak) continue;
+    m_in += b.s_incoming_m2_per_hz;
+    m_analytic += b.s_incoming_m2_per_hz * held * held;
+    worst_difference = std::max(worst_difference, std::abs(b.reflection - held));
+  }
+  run::write_file_atomically(dir / "absorber_reflection.csv", csv);
+  const nlohmann::json result{
+      {"method", "paddle gauge and paddle displacement against the generation signal, per frequency"},
+      {"gauge", gauge},
+      {"depth_m", c.depth_m},
+      {"gauge_distance_m", c.gauge_distance_m},
+      {"window_s", {from_s, from_s + static_cast<double>(count - 1) * dt}},
+      {"resampled_step_s", dt},
+      {"segment_samples", r.segment_samples},
+      {"segment_s", static_cast<double>(r.segment_samples) * dt},
+      {"segments", r.segments},
+      {"overlap", 0.5},
+      {"taper", "hann"},
+      {"frequency_resolution_hz", r.df_hz},
+      {"bulk_band_hz", {r.bulk_lo_hz, r.bulk_hi_hz}},
+      {"bulk_threshold_of_peak", o.bulk_threshold},
+      {"bulk_reflection_coefficient", r.bulk_reflection},
+      {"bulk_reflection_analytic_with_hold", m_in > 0.0 ? std::sqrt(m_analytic / m_in) : 0.0},
+      {"largest_difference_from_analytic_in_band", worst_difference},
+      {"spectrum_csv", "absorber_reflection.csv"}};
+  run::write_file_atomically(dir / "absorber_reflection.json", result.dump(2) + "\n");
+  return result;
+}
+
 }  // namespace
 
 void register_reflection_command(CLI::App& app) {
@@ -175,6 +264,9 @@ void register_reflection_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--spectral", a->spectral,
                 "irregular waves: incident and reflected spectra per frequency (reflection_spectrum.csv/.png)");
+  cmd->add_flag("--absorber", a->absorber,
+                "the absorbing paddle's own R(f) from the exchange record and the generation signal, beside the "
+                "design's analytic |R| (absorber_reflection.csv/.json)");
   cmd->add_option("--segment-s", a->segment_s,
                   "--spectral: segment length [s] (default: the largest power of two of samples within a quarter "
                   "of the window); Hann taper, half overlap")
@@ -189,6 +281,13 @@ void register_reflection_command(CLI::App& app) {
   cmd->add_option("--to-s", a->to_s, "end of the window [s] (default: end of the record)");
   cmd->callback([a] {
     try {
+      if (a->absorber) {
+        if (a->spectral || a->period_s > 0.0)
+          throw std::invalid_argument("--absorber stands alone (not with --spectral or --period-s)");
+        std::cout << analyse_absorber(*a).dump(2) << "\n";
+        set_exit_code(0);
+        return;
+      }
       if (a->spectral == (a->period_s > 0.0))
         throw std::invalid_argument("expected either --period-s T (regular waves) or --spectral (irregular)");
       const nlohmann::json result = a->spectral ? analyse_spectral(*a) : analyse(*a);

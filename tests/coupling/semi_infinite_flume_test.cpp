@@ -159,5 +159,29 @@ TEST(SemiInfiniteFlumeIrregular, SpectralSeparationFindsTheRigidWallsFullReflect
   EXPECT_LT(std::sqrt(sum2 / checked), 0.03);
 }
 
+// The absorber's own R(f) in the shipped JONSWAP flume (cases/semi_infinite_flume/linear_jonswap.yaml,
+// 1000 peak periods): `flume reflection --absorber` from the paddle gauge, the paddle and the
+// generation signal agrees with the design's analytic |R| with the coupling hold within 0.01 wherever
+// the arriving density is above 5 % of its peak (issue 21's acceptance for the modal flume; 0.003 seen),
+// and the bulk K_r with the analytic one weighted by the same density within 0.002 (2e-5 seen).
+TEST(SemiInfiniteFlumeIrregular, TheAbsorbersMeasuredReflectionMatchesItsDesignOverTheSpectrum) {
+  const fs::path out = fs::temp_directory_path() / "coflume_semi_infinite_absorber";
+  fs::remove_all(out);
+  run_scene(scene::load_scene(std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear_jonswap.yaml"),
+            {.out_dir = out, .quiet = true});
+  const std::string flume = std::string(COFLUME_BINARY_DIR) + "/flume";
+  ASSERT_EQ(std::system((flume + " reflection " + out.string() + " --absorber --from-s 100 > /dev/null").c_str()), 0);
+  std::ifstream j(out / "absorber_reflection.json");
+  const nlohmann::json r = nlohmann::json::parse(j);
+  EXPECT_LT(r.at("largest_difference_from_analytic_in_band").get<double>(), 0.01);
+  EXPECT_NEAR(r.at("bulk_reflection_coefficient").get<double>(),
+              r.at("bulk_reflection_analytic_with_hold").get<double>(), 0.002);
+  EXPECT_GT(r.at("bulk_reflection_coefficient").get<double>(), 0.02);  // a real absorber, not a perfect one
+  EXPECT_LT(r.at("bulk_reflection_coefficient").get<double>(), 0.15);
+  const auto band = r.at("bulk_band_hz");
+  EXPECT_LT(band[0].get<double>(), 1.0 / 1.3);  // the band holds the peak
+  EXPECT_GT(band[1].get<double>(), 1.0 / 1.3);
+}
+
 }  // namespace
 }  // namespace coflume::run

@@ -26,12 +26,6 @@ double relative_determinant(std::span<const double> x_m, double k) {
   return 1.0 - std::norm(c) / (p * p);
 }
 
-std::size_t auto_segment(std::size_t samples) {
-  std::size_t n = 64;
-  while (2 * n <= samples / 4) n *= 2;
-  return n;
-}
-
 SpectralWaves bulk(const std::vector<SpectralBin>& bins, double df, double lo, double hi, bool incident) {
   double m0 = 0.0, m1 = 0.0, peak = -1.0, f_peak = 0.0;
   for (const auto& b : bins) {
@@ -68,6 +62,20 @@ std::vector<double> resample_uniform(std::span<const double> t_s, std::span<cons
   return out;
 }
 
+std::size_t default_segment_samples(std::size_t samples) {
+  std::size_t n = 64;
+  while (2 * n <= samples / 4) n *= 2;
+  return n;
+}
+
+std::vector<double> hann_window(std::size_t n) {
+  std::vector<double> window(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    window[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n));
+  }
+  return window;
+}
+
 SpectralSeparation separate_spectra(std::span<const double> x_m, const std::vector<std::vector<double>>& eta,
                                     double dt_s, const SpectralSeparationOptions& o) {
   const std::size_t gauges = x_m.size();
@@ -78,19 +86,16 @@ SpectralSeparation separate_spectra(std::span<const double> x_m, const std::vect
     if (e.size() != samples) throw std::invalid_argument("spectral separation: the records differ in length");
   if (samples < 64) throw std::invalid_argument("spectral separation: need at least 64 samples in the window");
   if (!(dt_s > 0.0) || !(o.depth_m > 0.0)) throw std::invalid_argument("spectral separation: need dt > 0 and a depth");
-  const std::size_t n = o.segment_s > 0.0 ? static_cast<std::size_t>(std::llround(o.segment_s / dt_s)) : auto_segment(samples);
+  const std::size_t n = o.segment_s > 0.0 ? static_cast<std::size_t>(std::llround(o.segment_s / dt_s)) : default_segment_samples(samples);
   if (n < 16 || n > samples)
     throw std::invalid_argument("spectral separation: a segment of " + std::to_string(n) + " samples does not fit the " +
                                 std::to_string(samples) + " samples of the window");
   const std::size_t hop = n / 2;
   const std::size_t segments = 1 + (samples - n) / hop;
 
-  std::vector<double> window(n);
+  const std::vector<double> window = hann_window(n);
   double w2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    window[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n));
-    w2 += window[i] * window[i];
-  }
+  for (double w : window) w2 += w * w;
   const std::size_t bins = n / 2 - 1;
   std::vector<double> sum_i(bins, 0.0), sum_r(bins, 0.0);
   std::vector<double> k(bins), det(bins);

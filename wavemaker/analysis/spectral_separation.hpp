@@ -66,6 +66,11 @@ struct SpectralSeparation {
 SpectralSeparation separate_spectra(std::span<const double> x_m, const std::vector<std::vector<double>>& eta,
                                     double dt_s, const SpectralSeparationOptions& options);
 
+// Welch segments shared by the spectral analyses: the default segment, the largest power of two of
+// samples (at least 64) within a quarter of the record, and the Hann taper of n samples.
+std::size_t default_segment_samples(std::size_t samples);
+std::vector<double> hann_window(std::size_t n);
+
 // The record (t_s, y) resampled at t0 + n dt, n = 0 .. count - 1, by linear interpolation. Throws
 // std::invalid_argument when the record does not cover [t0, t0 + (count - 1) dt].
 std::vector<double> resample_uniform(std::span<const double> t_s, std::span<const double> y, double t0_s,
