@@ -230,7 +230,32 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
     worst_difference = std::max(worst_difference, std::abs(b.reflection - held));
   }
   run::write_file_atomically(dir / "absorber_reflection.csv", csv);
+  // The paddle over the window: its largest one-period running mean (the drift; the period is the
+  // wave's, or the spectrum's peak), its largest displacement, against the signal's nominal stroke.
+  const bool regular = c.generation.signal == "regular" || c.generation.signal == "regular_second_order";
+  const double period_s = regular ? c.generation.period_s : c.generation.peak_period_s;
+  double largest_mean = 0.0, largest_x = 0.0;
+  if (std::isfinite(period_s) && period_s > 0.0) {
+    const auto span = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(period_s / dt)));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+      sum += x[i];
+      if (i >= span) sum -= x[i - span];
+      if (i + 1 >= span) largest_mean = std::max(largest_mean, std::abs(sum / static_cast<double>(span)));
+    }
+  }
+  for (double v : x) largest_x = std::max(largest_x, std::abs(v));
+  nlohmann::json paddle{{"running_mean_period_s", period_s},
+                        {"largest_running_mean_m", largest_mean},
+                        {"largest_displacement_m", largest_x},
+                        {"nominal_stroke_m", signal->nominal_stroke_m()}};
+  if (std::isfinite(c.limits.max_displacement_m)) paddle["stroke_limit_m"] = c.limits.max_displacement_m;
+  nlohmann::json target{{"signal", c.generation.signal}, {"period_s", period_s}};
+  if (regular) target["height_m"] = c.generation.height_m;
+  else if (std::isfinite(c.generation.significant_height_m)) target["significant_height_m"] = c.generation.significant_height_m;
   const nlohmann::json result{
+      {"target", target},
+      {"paddle", paddle},
       {"method", "paddle gauge and paddle displacement against the generation signal, per frequency"},
       {"gauge", gauge},
       {"depth_m", c.depth_m},

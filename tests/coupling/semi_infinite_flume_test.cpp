@@ -181,6 +181,22 @@ TEST(SemiInfiniteFlumeIrregular, TheAbsorbersMeasuredReflectionMatchesItsDesignO
   const auto band = r.at("bulk_band_hz");
   EXPECT_LT(band[0].get<double>(), 1.0 / 1.3);  // the band holds the peak
   EXPECT_GT(band[1].get<double>(), 1.0 / 1.3);
+
+  // The report card of the same run (scripts/absorber_report.py): one JSON and one PNG, the incident
+  // H_m0 at G1-G3 against the target (-2.8 %, cases/semi_infinite_flume/README.md), the absorber's
+  // figures as above, the paddle's drift against its nominal stroke, the wave energy budget.
+  const std::string script = std::string(COFLUME_SOURCE_DIR) + "/scripts/absorber_report.py";
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + script + " " + out.string() + " --from-s 100 --flume " + flume +
+                         " > /dev/null").c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(out / "absorber_report.png"));
+  std::ifstream card_file(out / "absorber_report.json");
+  const nlohmann::json card = nlohmann::json::parse(card_file);
+  EXPECT_NEAR(card.at("incident").at("error").get<double>(), 0.0, 0.05);
+  EXPECT_EQ(card.at("absorber").at("bulk_reflection_coefficient"), r.at("bulk_reflection_coefficient"));
+  EXPECT_LT(card.at("paddle").at("largest_running_mean_m").get<double>(),
+            0.25 * card.at("paddle").at("nominal_stroke_m").get<double>());
+  EXPECT_GT(card.at("budget").at("wave_energy_J_per_m").at("max").get<double>(), 0.0);
 }
 
 }  // namespace
