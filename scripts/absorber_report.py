@@ -131,13 +131,18 @@ def main():
     p = absorber["paddle"]
     a.plot(te, x, lw=0.3, label="paddle X")
     step = (te[-1] - te[0]) / max(1, len(te) - 1)
-    span = max(1, round(p["running_mean_period_s"] / step))
-    mean = [sum(x[max(0, i - span + 1):i + 1]) / min(span, i + 1) for i in range(len(x))]
-    a.plot(te, mean, lw=1.0, label="one-period running mean")
+    for periods, width in ((1, 0.6), (10, 1.2)):
+        span = max(1, round(periods * p["running_mean_period_s"] / step))
+        cumulative = [0.0]
+        for v in x:
+            cumulative.append(cumulative[-1] + v)
+        mean = [(cumulative[i + 1] - cumulative[max(0, i + 1 - span)]) / min(span, i + 1) for i in range(len(x))]
+        a.plot(te, mean, lw=width, label=f"mean over {periods} period(s)")
     for sign in (-1, 1):
         a.axhline(sign * p["nominal_stroke_m"] / 2, color="k", lw=0.5, ls="--")
-    a.set(xlabel="t [s]", ylabel="X [m]", title=f"paddle: mean up to {1e3 * p['largest_running_mean_m']:.1f} mm, "
-          f"nominal stroke {1e3 * p['nominal_stroke_m']:.1f} mm")
+    a.set(xlabel="t [s]", ylabel="X [m]",
+          title=f"paddle: mean up to {1e3 * p['largest_running_mean_m']:.1f} mm (1 period), "
+          f"{1e3 * p['largest_mean_over_10_periods_m']:.1f} mm (10); stroke {1e3 * p['nominal_stroke_m']:.1f} mm")
     a.legend(fontsize=8)
     a = ax[1][1]
     if "fluid_mass_kg_per_m" in diagnostics:

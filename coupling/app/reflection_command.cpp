@@ -234,19 +234,25 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   // wave's, or the spectrum's peak), its largest displacement, against the signal's nominal stroke.
   const bool regular = c.generation.signal == "regular" || c.generation.signal == "regular_second_order";
   const double period_s = regular ? c.generation.period_s : c.generation.peak_period_s;
-  double largest_mean = 0.0, largest_x = 0.0;
-  if (std::isfinite(period_s) && period_s > 0.0) {
-    const auto span = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(period_s / dt)));
+  // For a spectrum the one-period mean still passes most of its longest components (a 0.5 f_p one by
+  // 64 %); the mean over ten peak periods passes at most 6 % of anything in the generated band.
+  const auto largest_running_mean = [&](double window_s) {
+    double largest = 0.0;
+    if (!(std::isfinite(window_s) && window_s > 0.0)) return largest;
+    const auto span = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(window_s / dt)));
     double sum = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
       sum += x[i];
       if (i >= span) sum -= x[i - span];
-      if (i + 1 >= span) largest_mean = std::max(largest_mean, std::abs(sum / static_cast<double>(span)));
+      if (i + 1 >= span) largest = std::max(largest, std::abs(sum / static_cast<double>(span)));
     }
-  }
+    return largest;
+  };
+  double largest_x = 0.0;
   for (double v : x) largest_x = std::max(largest_x, std::abs(v));
   nlohmann::json paddle{{"running_mean_period_s", period_s},
-                        {"largest_running_mean_m", largest_mean},
+                        {"largest_running_mean_m", largest_running_mean(period_s)},
+                        {"largest_mean_over_10_periods_m", largest_running_mean(10.0 * period_s)},
                         {"largest_displacement_m", largest_x},
                         {"nominal_stroke_m", signal->nominal_stroke_m()}};
   if (std::isfinite(c.limits.max_displacement_m)) paddle["stroke_limit_m"] = c.limits.max_displacement_m;

@@ -194,8 +194,12 @@ TEST(SemiInfiniteFlumeIrregular, TheAbsorbersMeasuredReflectionMatchesItsDesignO
   const nlohmann::json card = nlohmann::json::parse(card_file);
   EXPECT_NEAR(card.at("incident").at("error").get<double>(), 0.0, 0.05);
   EXPECT_EQ(card.at("absorber").at("bulk_reflection_coefficient"), r.at("bulk_reflection_coefficient"));
-  EXPECT_LT(card.at("paddle").at("largest_running_mean_m").get<double>(),
-            0.25 * card.at("paddle").at("nominal_stroke_m").get<double>());
+  // The paddle's mean over ten peak periods (which passes at most 6 % of any generated component) stays
+  // within 5 % of the nominal stroke (issue 21's acceptance; 4.2 % seen); over one period, which passes
+  // most of the sea's longest components, it reaches 17.6 %.
+  const double stroke = card.at("paddle").at("nominal_stroke_m").get<double>();
+  EXPECT_LT(card.at("paddle").at("largest_mean_over_10_periods_m").get<double>(), 0.05 * stroke);
+  EXPECT_LT(card.at("paddle").at("largest_running_mean_m").get<double>(), 0.25 * stroke);
   EXPECT_GT(card.at("budget").at("wave_energy_J_per_m").at("max").get<double>(), 0.0);
 }
 
