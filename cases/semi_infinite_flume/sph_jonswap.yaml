@@ -14,7 +14,7 @@ description: >
 end_time_s: 270.4
 # H_m0/d0 = 6.5 (the regular-wave scenes have H/d0 = 10). At the base's d0 = 0.01 m (H_m0/d0 = 3.25)
 # the first 44 s lost the sea on its way: incident H_m0 at G1-G3 0.0186 m over 20-43 s, -43 % of the
-# target (scripts/absorber_report.py, 2026-12-24); the waves of a sea are smaller than its H_m0.
+# target (scripts/absorber_report.py); most waves of a sea are smaller than its H_m0.
 d0_m: 0.005
 controller:
   # 200 components over 0.5-3 f_p repeat after 260 s (linear_jonswap.yaml); eight peak periods of ramp.

@@ -119,6 +119,37 @@ nlohmann::json waves_json(const wavemaker::SpectralWaves& w) {
   return {{"hm0_m", w.hm0_m}, {"tp_s", w.tp_s}, {"tm01_s", w.tm01_s}};
 }
 
+// The analysis window of a record (--from-s, --to-s within it) on a uniform grid: the median step of
+// the samples inside it and the number of grid points. Throws when it holds fewer than 64 `what`.
+struct UniformWindow {
+  double from_s = 0.0, dt_s = 0.0;
+  std::size_t count = 0;
+};
+
+UniformWindow uniform_window(const std::vector<double>& t, const ReflectionArgs& a, const char* what) {
+  const double from_s = std::max(a.from_s, t.front());
+  const double to_s = a.to_s > 0.0 ? std::min(a.to_s, t.back()) : t.back();
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > from_s && t[i] <= to_s) steps.push_back(t[i] - t[i - 1]);
+  if (steps.size() < 64) throw std::invalid_argument(std::string("the window holds fewer than 64 ") + what);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double dt = steps[steps.size() / 2];
+  return {from_s, dt, static_cast<std::size_t>(std::floor((to_s - from_s) / dt + 1e-9)) + 1};
+}
+
+// What a Welch analysis on that window used (Hann taper, half overlap).
+nlohmann::json welch_json(const UniformWindow& w, std::size_t segment_samples, std::size_t segments, double df_hz) {
+  return {{"window_s", {w.from_s, w.from_s + static_cast<double>(w.count - 1) * w.dt_s}},
+          {"resampled_step_s", w.dt_s},
+          {"segment_samples", segment_samples},
+          {"segment_s", static_cast<double>(segment_samples) * w.dt_s},
+          {"segments", segments},
+          {"overlap", 0.5},
+          {"taper", "hann"},
+          {"frequency_resolution_hz", df_hz}};
+}
+
 // --spectral: the records resampled onto the median step of the window's samples, separated per
 // frequency; the spectrum goes to reflection_spectrum.csv, the bulk figures into the JSON.
 nlohmann::json analyse_spectral(const ReflectionArgs& a) {
@@ -128,15 +159,9 @@ nlohmann::json analyse_spectral(const ReflectionArgs& a) {
   const io::TimeSeries series = io::read_csv_time_series(dir / "probes.csv");
   const Gauges g = gauges_of(s, a.gauges);
   const std::vector<double>& t = series.t_s;
-  const double from_s = std::max(a.from_s, t.front());
-  const double to_s = a.to_s > 0.0 ? std::min(a.to_s, t.back()) : t.back();
-  std::vector<double> steps;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > from_s && t[i] <= to_s) steps.push_back(t[i] - t[i - 1]);
-  if (steps.size() < 64) throw std::invalid_argument("the window holds fewer than 64 samples");
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  const double dt = steps[steps.size() / 2];
-  const auto count = static_cast<std::size_t>(std::floor((to_s - from_s) / dt + 1e-9)) + 1;
+  const UniformWindow w = uniform_window(t, a, "samples");
+  const double from_s = w.from_s, dt = w.dt_s;
+  const std::size_t count = w.count;
   std::vector<std::vector<double>> eta;
   for (const auto& n : g.names) eta.push_back(wavemaker::resample_uniform(t, series.column(n + "_m"), from_s, dt, count));
   wavemaker::SpectralSeparationOptions o;
@@ -153,23 +178,17 @@ nlohmann::json analyse_spectral(const ReflectionArgs& a) {
   run::write_file_atomically(dir / "reflection_spectrum.csv", csv);
   nlohmann::json gauges = nlohmann::json::array();
   for (std::size_t i = 0; i < g.names.size(); ++i) gauges.push_back({{"name", g.names[i]}, {"x_m", g.x_m[i]}});
-  return {{"method", g.names.size() == 2 ? "goda_suzuki_per_frequency" : "least_squares_mansard_funke_per_frequency"},
+  nlohmann::json result = welch_json(w, r.segment_samples, r.segments, r.df_hz);
+  result.update({{"method", g.names.size() == 2 ? "goda_suzuki_per_frequency" : "least_squares_mansard_funke_per_frequency"},
           {"depth_m", o.depth_m},
-          {"window_s", {from_s, from_s + static_cast<double>(count - 1) * dt}},
-          {"resampled_step_s", dt},
-          {"segment_samples", r.segment_samples},
-          {"segment_s", static_cast<double>(r.segment_samples) * dt},
-          {"segments", r.segments},
-          {"overlap", 0.5},
-          {"taper", "hann"},
-          {"frequency_resolution_hz", r.df_hz},
           {"band_hz", {r.band_lo_hz, r.band_hi_hz}},
           {"singular_bins_in_band", r.singular_bins_in_band},
           {"gauges", gauges},
           {"incident", waves_json(r.incident)},
           {"reflected", waves_json(r.reflected)},
           {"bulk_reflection_coefficient", r.bulk_reflection},
-          {"spectrum_csv", "reflection_spectrum.csv"}};
+          {"spectrum_csv", "reflection_spectrum.csv"}});
+  return result;
 }
 
 // --absorber: the exchange record's gauge (the one fluid.* column) and paddle displacement resampled
@@ -188,15 +207,9 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
     if (n.rfind("fluid.", 0) == 0) gauge = n;
   if (gauge.empty()) throw std::invalid_argument("exchange.csv has no fluid.* column (the paddle gauge)");
   const std::vector<double>& t = series.t_s;
-  const double from_s = std::max(a.from_s, t.front());
-  const double to_s = a.to_s > 0.0 ? std::min(a.to_s, t.back()) : t.back();
-  std::vector<double> steps;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > from_s && t[i] <= to_s) steps.push_back(t[i] - t[i - 1]);
-  if (steps.size() < 64) throw std::invalid_argument("the window holds fewer than 64 exchange rows");
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  const double dt = steps[steps.size() / 2];
-  const auto count = static_cast<std::size_t>(std::floor((to_s - from_s) / dt + 1e-9)) + 1;
+  const UniformWindow w = uniform_window(t, a, "exchange rows");
+  const double from_s = w.from_s, dt = w.dt_s;
+  const std::size_t count = w.count;
   const std::vector<double> eta = wavemaker::resample_uniform(t, series.column(gauge), from_s, dt, count);
   const std::vector<double> x = wavemaker::resample_uniform(t, series.column("controller.paddle_x_m"), from_s, dt, count);
   const auto signal = wavemaker::make_generation_signal(c.generation, {c.depth_m, c.gauge_distance_m, c.gravity_m_per_s2});
@@ -259,27 +272,20 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   nlohmann::json target{{"signal", c.generation.signal}, {"period_s", period_s}};
   if (regular) target["height_m"] = c.generation.height_m;
   else if (std::isfinite(c.generation.significant_height_m)) target["significant_height_m"] = c.generation.significant_height_m;
-  const nlohmann::json result{
+  nlohmann::json result = welch_json(w, r.segment_samples, r.segments, r.df_hz);
+  result.update({
       {"target", target},
       {"paddle", paddle},
       {"method", "paddle gauge and paddle displacement against the generation signal, per frequency"},
       {"gauge", gauge},
       {"depth_m", c.depth_m},
       {"gauge_distance_m", c.gauge_distance_m},
-      {"window_s", {from_s, from_s + static_cast<double>(count - 1) * dt}},
-      {"resampled_step_s", dt},
-      {"segment_samples", r.segment_samples},
-      {"segment_s", static_cast<double>(r.segment_samples) * dt},
-      {"segments", r.segments},
-      {"overlap", 0.5},
-      {"taper", "hann"},
-      {"frequency_resolution_hz", r.df_hz},
       {"bulk_band_hz", {r.bulk_lo_hz, r.bulk_hi_hz}},
       {"bulk_threshold_of_peak", o.bulk_threshold},
       {"bulk_reflection_coefficient", r.bulk_reflection},
       {"bulk_reflection_analytic_with_hold", m_in > 0.0 ? std::sqrt(m_analytic / m_in) : 0.0},
       {"largest_difference_from_analytic_in_band", worst_difference},
-      {"spectrum_csv", "absorber_reflection.csv"}};
+      {"spectrum_csv", "absorber_reflection.csv"}});
   run::write_file_atomically(dir / "absorber_reflection.json", result.dump(2) + "\n");
   return result;
 }
