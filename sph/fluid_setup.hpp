@@ -97,6 +97,9 @@ struct WallModel {
   // adami_walls and mdbc_walls only: delta-SPH's density diffusion takes the boundary particles as
   // neighbours of the fluid (true, the default) or runs between fluid particles only (false).
   bool delta_sph_across_wall = true;
+  // adami_walls and mdbc_walls only: the approach speed, in units of c0, that the short-range guard
+  // stops (its energy e = (guard_speed_coef c0)^2 / 2; sph/physics/adami_walls.hpp).
+  double guard_speed_coef = 0.25;
   // repulsive_walls only: "seed" (Monaghan & Kos / SPHysics eps terms) or "hardened" (a surface
   // floor that holds a lone particle against gravity, and an approach term scaled by c_ref with a
   // cap of 3), sph/physics/repulsive_walls.hpp.

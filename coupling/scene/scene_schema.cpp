@@ -183,6 +183,12 @@ Section<sph::PhysicsConfig> physics_section() {
                 "density is the fluid's extrapolated to them); false: between fluid particles only, which held the "
                 "stability suite's overtopping jet with mdbc_walls but not the LNEC case (docs/stability.md)",
                 {"adami_walls", "mdbc_walls"})
+          .real("guard_speed_coef", &sph::WallModel::guard_speed_coef, "", 0.25, Bounds::closed(0.0, 1.0),
+                "the approach speed, in units of c0, that the walls' short-range guard stops (a repulsion from "
+                "each boundary particle within 0.75 d0 of energy (guard_speed_coef c0)^2 / 2): it keeps a jet "
+                "that falls faster than weakly compressible SPH assumes (u > 0.1 c0) out of the wall; 0 turns "
+                "it off (docs/physics.md)",
+                {"adami_walls", "mdbc_walls"})
           .text("strength", &sph::WallModel::strength, "hardened",
                 "seed: the eps terms of Monaghan & Kos / SPHysics; hardened: a surface floor that holds a "
                 "lone particle against gravity and an approach term scaled by c_ref, capped at 3 "

@@ -24,9 +24,12 @@
 // particle b also repels a fluid particle a within r0 = 0.75 d0 (closer than the lattice spacing d0
 // between the first fluid row and the first layer, so the built state and a fluid resting on the wall
 // never feel it) with the potential
-//   Phi(r) = e (1 - r/r0)^2,  a_a = 2 e (1 - r/r0) / r0  (r_a - r_b)/r,  e = 0.01 c0^2,
-// strong enough to stop a particle arriving at sqrt(2 e) = 0.14 c0 (2.8 sqrt(gH) at c0 = 20 sqrt(gH),
-// above a dam-break front's 2 sqrt(gH)). guard_acceleration; summed in add_adami_guard (sph/core/adami_wall_pass.hpp).
+//   Phi(r) = e (1 - r/r0)^2,  a_a = 2 e (1 - r/r0) / r0  (r_a - r_b)/r,  e = (s c0)^2 / 2,
+// which stops a particle arriving at s c0, s = walls.guard_speed_coef (default 0.25: 4.9 sqrt(gH) at
+// c0 = 20 sqrt(gH), above a dam-break front's 2 sqrt(gH); 4.5 m/s at the LNEC scenes' c0 =
+// 10 sqrt(g d), above the 3.1 m/s of their overtopping falling 0.42 m into the dry tank, which went
+// through the tank floor at s = 0.14). guard_acceleration; summed in add_adami_guard
+// (sph/core/adami_wall_pass.hpp).
 //
 // Geometry (sph/setup/boundary_particles.cpp): layer k sits (k + 1/2) d0 behind the wall line, so
 // that the boundary particles continue the fluid lattice across it (the first fluid row sits d0/2
@@ -61,7 +64,12 @@ struct AdamiWalls {
   bool delta_sph_across_wall = true;
 
   static constexpr double kGuardRangeInD0 = 0.75;
-  static constexpr double kGuardEnergyInC0Squared = 0.01;
+
+  // The guard's energy e = (s c0)^2 / 2 that stops a particle arriving at s c0 (walls.guard_speed_coef).
+  static double guard_energy_of(double speed_coef, double c0_m_s) {
+    const double stop_speed = speed_coef * c0_m_s;
+    return 0.5 * stop_speed * stop_speed;
+  }
 
   static WallSlip parse_slip(const std::string& name) {
     if (name == "no_slip") return WallSlip::no_slip;

@@ -248,6 +248,47 @@ TEST(StabilityHardCases, MdbcWallsHoldTheDamBreakAndTheOvertoppingJetWithoutTrip
   EXPECT_LT(energy(jet.end), energy(jet.start));
 }
 
+// The LNEC breakwater's overtopping in small: a 0.14 m layer on a crest 0.42 m high runs off its
+// 0.1 m wide top and falls into a dry tank (0.4 m long) at 3.1 m/s, with the LNEC scenes' physics
+// (quadratic kernel with the gradient correction, SPS, delta-SPH with its hydrostatic correction,
+// predictor-corrector, c0 = 10 sqrt(g 0.325 m) = 17.9 m/s, so the fall is at 0.17 c0) and their
+// monitor bounds (density 0.6-1.5 rho0, at most 5 particles in a wall: the impact at that sound
+// speed compresses the water by u/c0, beyond the default 1.25). Adami walls with the guard at its
+// default stopping speed 0.25 c0 (walls.guard_speed_coef) hold it; at 0.14 c0 (the guard's earlier
+// strength) particles of the impact went 1.5 d0 under the tank floor at t = 0.55 s (in_walls trip),
+// as the LNEC case at H/d0 = 30 did at 5.98 s.
+FluidSetup sheet_into_dry_tank(const PhysicsTweak& tweak) {
+  Geometry g;
+  g.domain = {-0.05, 0.95, -0.05, 1.2};
+  g.walls.push_back({"reservoir", {Vec2(0, 1.1), Vec2(0, 0.42), Vec2(0.4, 0.42), Vec2(0.5, 0.42),
+                                   Vec2(0.5, 0), Vec2(0.9, 0), Vec2(0.9, 1.1)}});
+  g.fills.push_back({"water", {Vec2(0, 0.42), Vec2(0.4, 0.42), Vec2(0.4, 0.56), Vec2(0, 0.56)}, 0.56});
+  return setup_from(g, 0.01, 0.56, 0.325, 10.0, 0.0, [&](PhysicsConfig& p) {
+    p.kernel.name = "quadratic";
+    p.kernel.h_coef = 0.92;
+    p.kernel.gradient_correction = true;
+    p.viscosity.name = "sps_viscosity";
+    p.density.name = "delta_sph";
+    p.density.hydrostatic_correction = true;
+    p.time.name = "predictor_corrector";
+    p.monitors.max_particles_in_walls = 5;
+    p.monitors.density_ratio_min = 0.6;
+    p.monitors.density_ratio_max = 1.5;
+    tweak(p);
+  });
+}
+
+TEST(StabilityHardCases, AdamiWallsHoldASheetFallingIntoADryTankAtTheFlumesSoundSpeed) {
+  const double t_end = 1.0;
+  const RunSummary s = run(sheet_into_dry_tank([](PhysicsConfig& p) { p.walls.name = "adami_walls"; }), t_end, nullptr);
+  EXPECT_EQ(s.trip, "");
+  EXPECT_GE(s.end.time_s, t_end);
+  EXPECT_EQ(s.end.fluid_mass_kg_m, s.start.fluid_mass_kg_m);
+  EXPECT_EQ(s.end.particles_lost, 0);
+  EXPECT_LE(s.end.particles_in_walls, 5);
+  EXPECT_LT(energy(s.end), energy(s.start));
+}
+
 TEST(StabilityHardCases, SteepWavePlungesOnTheBeachWithoutTrip) {
   // T = 1 s, H = 0.08 m on 0.16 m depth (H/h = 0.5): breaks on the 1:10 slope.
   const Wave wave{0.08, 1.0, 1.0};
