@@ -224,8 +224,8 @@ TEST(StillWater, RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Perc
 // measured level. The 2 % target is NOT met in this tank: measured 2.11 % at 2 s (1.97 % with the
 // hydrostatic correction alone, 1.53 % with no_slip and neither correction, 4.2 % with no_slip and
 // the gradient correction alone); in the 1 m scene tank at 5 s the floor sensor (z = 0, the wall's
-// pressure, sph/probes/point_pressure.hpp) reads 2.0 % and mid depth 0.4 % high (docs/physics.md,
-// "Validation"). The DISABLED_ test keeps the target runnable.
+// pressure, sph/probes/point_pressure.hpp) reads 0.6 % high and mid depth within 0.1 %
+// (cases/still_water/README.md). The DISABLED_ test keeps the target runnable.
 TEST(StillWater, AdamiWallsWithCorrectionsStayHydrostaticFor2s) {
   PhysicsConfig physics = still_water_physics("adami_walls", Corrections{true, true});
   expect_hydrostatic(run_still_water_built(physics, 2.0, "adami_walls +kgc +hydrostatic"));
