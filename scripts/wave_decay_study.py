@@ -82,6 +82,8 @@ VARIANTS = [
     ("h20cfl04", "base at H/d0 = 20, CFL 0.4"),
     ("kgc_cfl04", "cfl04 with the kernel gradient correction"),
     ("kgc_hcoef16", "best_hcoef16_alpha001 with the kernel gradient correction"),
+    ("wide_kernel_adami", "best_hcoef16_alpha001 with Adami walls, free slip"),
+    ("wide_kernel_dynamic", "best_hcoef16_alpha001 with dynamic boundary particles (5 layers)"),
 ]
 
 

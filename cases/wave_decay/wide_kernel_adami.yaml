@@ -1,0 +1,7 @@
+# Wave decay study, variant wide_kernel_adami: best_hcoef16_alpha001.yaml (Wendland C2, h_coef 1.6,
+# alpha 0.01, CFL 0.4) with the floor and walls of adami.yaml, to compare the floors' decay with a
+# bulk discretisation that loses less than the base's.
+base: best_hcoef16_alpha001.yaml
+name: wave_decay_wide_kernel_adami
+physics:
+  walls: {name: adami_walls, slip: free_slip}
