@@ -9,14 +9,14 @@ usage: scripts/dam_break_wall_study.py [--flume build/flume] [--scene cases/dam_
 For each d0: writes the scene with its top-level `d0_m:` line replaced into RUNS/d0_<mm>mm.yaml and
 runs `flume run` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
 that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
-monitor trip say, runs again from the start). Then reads the probes
-p1 (z = 0.16 m) and p2 (z = 0.584 m) of every run, and the means of the sensor bands p1_band_* (z =
-0.07-0.16 m) and p2_band_* (0.494-0.584 m), and compares them with the experiment
-(tests/data/dambreak_wall_pressure_buchner2002_P1.csv, _P2.csv), in t* = t sqrt(g/H) and
-p* = p/(rho0 g H). The bands are how numerical studies read Buchner's sensors: Greco showed that
-taking the sensor's position as the top of the numerical sensor agrees better with the experiment,
-and Adami, Hu & Adams (2012) and the TrixiParticles.jl validation read P1 as the mean over 0.09 m
-below z = 0.16 m. Both readings are scored for P1:
+monitor trip say, runs again from the start). Then reads the probes p1 (z = 0.16 m) and p2
+(z = 0.584 m) of every run, the means of the sensor faces p1_face_* (z = 0.151-0.160 m) and
+p2_face_* (0.575-0.584 m), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
+experiment (tests/data/dambreak_wall_pressure_buchner2002_P1.csv, _P2.csv), in t* = t sqrt(g/H) and
+p* = p/(rho0 g H). The face is the sensor read as the TrixiParticles.jl validation of this case
+reads it: 9 mm high with its top at the experiment's stated height (Greco's remark that the stated
+position is best taken as the top of the transducer); at d0 >= 4 mm it differs little from the point.
+Both readings of P1 are scored:
   impact    the first t* at which p1* exceeds 0.1 (the experiment: linear between its samples)
   peak      the largest smoothed p1* on t* < 3.2 (the first peak; the experiment's is 0.687)
   plateau   the mean p1* over 3.2 <= t* <= 5.2 (the experiment's mean of its samples there)
@@ -25,7 +25,8 @@ The SPH series is smoothed by a centred moving average over 0.05 in t* (about 12
 transducer's face averages over a few millimetres and a few milliseconds; the acoustic ringing of
 weakly compressible SPH is faster). The targets of the wall-boundary work: impact within 0.15,
 peak within 25 %, plateau within 10 %, max under twice the experiment's largest. Writes the JSON
-and one PNG: p1* and p2* of every resolution over the experiment.
+and one PNG: p1* and p2* of every resolution over the experiment, and the plateau's mean pressure
+along the wall against height with the experiment's P1 and P2 plateau means.
 """
 import argparse
 import json
@@ -120,9 +121,9 @@ def run(args, d0_mm):
 
 
 def probe_series(cols, probe):
-    """t* and p* of a probe: the point probe PROBE, or with PROBE ending in '_band' the mean of the
+    """t* and p* of a probe: the point probe PROBE, or with PROBE ending in '_face' the mean of the
     probes PROBE_0, PROBE_1, ... (a dry point counts as zero pressure)."""
-    if probe.endswith("_band"):
+    if probe.endswith("_face"):
         keys = sorted(k for k in cols if k.startswith(probe + "_") and k.endswith("_Pa"))
     else:
         keys = [k for k in cols if k == probe + "_Pa"]
@@ -137,6 +138,24 @@ def probe_series(cols, probe):
         t_out.append(t * scale_t)
         p_out.append(scale_p * sum(v if math.isfinite(v) else 0.0 for v in values) / len(values))
     return t_out, p_out
+
+
+def plateau_profile(cols):
+    """(z, plateau mean p*) along the far wall: every point probe on it (p1, p2, wall_z*), a dry
+    sample counting as zero, averaged over the plateau window."""
+    out = []
+    for key in cols:
+        if not key.endswith("_Pa") or not (key.startswith("wall_z") or key in ("p1_Pa", "p2_Pa")):
+            continue
+        name = key[:-3]
+        z = {"p1": 0.16, "p2": 0.584}.get(name)
+        if z is None:
+            z = int(name[len("wall_z"):]) / 1000.0
+        t, p = probe_series(cols, name)
+        inside = [v for ti, v in zip(t, p) if PLATEAU[0] <= ti <= PLATEAU[1]]
+        if inside:
+            out.append((z, sum(inside) / len(inside)))
+    return sorted(out)
 
 
 def main():
@@ -156,10 +175,13 @@ def main():
     ref = metrics(t1, p1, p1)
     ref["max_p_star"] = max(p1)
     results = {"experiment_P1": ref, "readings": {}}
-    fig, axes = plt.subplots(2, 2, figsize=(13, 8), sharex=True)
-    for row, (tr, pr) in enumerate(((t1, p1), (t2, p2))):
-        for col in range(2):
-            axes[row][col].plot(tr, pr, "ko", ms=3, label="Buchner (2002)")
+    fig, axes = plt.subplots(2, 2, figsize=(13, 8))
+    series_axes = (axes[0][0], axes[0][1], axes[1][0])
+    for ax, (tr, pr) in zip(series_axes, ((t1, p1), (t1, p1), (t2, p2))):
+        ax.plot(tr, pr, "ko", ms=3, label="Buchner (2002)")
+    exp_p2_plateau = [v for ti, v in zip(t2, p2) if PLATEAU[0] <= ti <= PLATEAU[1]]
+    axes[1][1].plot([ref["plateau_p_star"], sum(exp_p2_plateau) / len(exp_p2_plateau)], [0.16, 0.584], "ko",
+                    ms=6, label="Buchner (2002), P1 and P2")
     for d0_mm in args.d0_mm:
         run_dir = os.path.join(args.runs, f"d0_{d0_mm:g}mm") if args.analyse_only else run(args, d0_mm)
         if not os.path.exists(os.path.join(run_dir, "probes.csv")):
@@ -167,34 +189,42 @@ def main():
             continue
         cols = read_csv(os.path.join(run_dir, "probes.csv"))
         label = f"d0 = {d0_mm:g} mm (H/d0 = {H_M / (d0_mm / 1000):.0f})"
-        for row, base in enumerate(("p1", "p2")):
-            for col, probe in enumerate((base, base + "_band")):
-                t, p = probe_series(cols, probe)
-                if not t:
-                    continue
-                s = moving_average(t, p, SMOOTH_T_STAR)
-                axes[row][col].plot(t, s, lw=1, label=label)
-                if base != "p1":
-                    continue
-                m = metrics(t, p, s)
-                m["status"] = run_status(run_dir)
-                m["impact_error"] = None if m["impact_t_star"] is None else m["impact_t_star"] - ref["impact_t_star"]
-                m["first_peak_error"] = m["first_peak_p_star"] / ref["first_peak_p_star"] - 1.0
-                m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / ref["plateau_p_star"] - 1.0
-                m["max_over_twice_experiment"] = m["max_p_star"] / (2.0 * ref["max_p_star"])
-                results["readings"].setdefault(probe, {})[f"{d0_mm:g}"] = m
-    titles = (("P1: point on the wall at z = 0.16 m", "P1: band 0.07-0.16 m, averaged (Greco's shift)"),
-              ("P2: point at z = 0.584 m", "P2: band 0.494-0.584 m, averaged"))
-    for row in range(2):
-        for col in range(2):
-            ax = axes[row][col]
-            ax.set_ylabel("p / (rho g H)")
-            ax.set_title(titles[row][col], fontsize=10)
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=7)
-        axes[0][row].axvspan(*PLATEAU, color="0.9", zorder=0)
-        axes[1][row].set_xlabel("t sqrt(g/H)")
-        axes[1][row].set_xlim(0, 8)
+        for ax, probe in zip(series_axes, ("p1", "p1_face", "p2")):
+            t, p = probe_series(cols, probe)
+            if not t:
+                continue
+            s = moving_average(t, p, SMOOTH_T_STAR)
+            ax.plot(t, s, lw=1, label=label)
+            if probe == "p2":
+                continue
+            m = metrics(t, p, s)
+            m["status"] = run_status(run_dir)
+            m["impact_error"] = None if m["impact_t_star"] is None else m["impact_t_star"] - ref["impact_t_star"]
+            m["first_peak_error"] = m["first_peak_p_star"] / ref["first_peak_p_star"] - 1.0
+            m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / ref["plateau_p_star"] - 1.0
+            m["max_over_twice_experiment"] = m["max_p_star"] / (2.0 * ref["max_p_star"])
+            results["readings"].setdefault(probe, {})[f"{d0_mm:g}"] = m
+        profile = plateau_profile(cols)
+        if profile:
+            axes[1][1].plot([p for _, p in profile], [z for z, _ in profile], "-o", ms=3, lw=1, label=label)
+            results.setdefault("plateau_profile", {})[f"{d0_mm:g}"] = [{"z_m": z, "p_star": p} for z, p in profile]
+    titles = ("P1: point on the wall at z = 0.16 m", "P1: sensor face 0.151-0.160 m, averaged",
+              "P2: point at z = 0.584 m")
+    for ax, title in zip(series_axes, titles):
+        ax.set_ylabel("p / (rho g H)")
+        ax.set_xlabel("t sqrt(g/H)")
+        ax.set_xlim(0, 8)
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    for ax in axes[0]:
+        ax.axvspan(*PLATEAU, color="0.9", zorder=0)
+    ax = axes[1][1]
+    ax.set_title(f"far wall, mean over {PLATEAU[0]} <= t sqrt(g/H) <= {PLATEAU[1]}", fontsize=10)
+    ax.set_xlabel("p / (rho g H)")
+    ax.set_ylabel("z [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.png)), exist_ok=True)
     fig.savefig(args.png, dpi=110)
@@ -209,7 +239,7 @@ def main():
       for d0, m in runs.items():
         imp = "none" if m["impact_t_star"] is None else f"{m['impact_t_star']:.3f} ({m['impact_error']:+.3f})"
         pla = "-" if m["plateau_p_star"] is None else f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)"
-        name = "point z = 0.16 m" if reading == "p1" else "band 0.07-0.16 m"
+        name = "point z = 0.16 m" if reading == "p1" else "face 0.151-0.160 m"
         print(f"| {name} | {d0} | {m['status']} | {m['end_t_star']:.2f} | {imp} | {m['first_peak_p_star']:.3f} "
               f"({100 * m['first_peak_error']:+.1f} %) | {pla} | {m['max_over_twice_experiment']:.2f} |")
 
