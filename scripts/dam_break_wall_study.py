@@ -10,8 +10,8 @@ For each d0: writes the scene with its top-level `d0_m:` line replaced into RUNS
 runs `flume run` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
 that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
 monitor trip say, runs again from the start). Then reads the probes p1 (z = 0.16 m) and p2
-(z = 0.584 m) of every run, the means of the sensor faces p1_face_* (z = 0.151-0.160 m) and
-p2_face_* (0.575-0.584 m), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
+(z = 0.584 m) of every run, the mean of P1's sensor face p1_face_* (z = 0.151-0.160 m; the scene's
+p2_face_* are not read), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
 experiment (tests/data/dambreak_wall_pressure_buchner2002_P1.csv, _P2.csv), in t* = t sqrt(g/H) and
 p* = p/(rho0 g H). The face is the sensor read as the TrixiParticles.jl validation of this case
 reads it: 9 mm high with its top at the experiment's stated height (Greco's remark that the stated
@@ -141,8 +141,8 @@ def probe_series(cols, probe):
 
 
 def plateau_profile(cols):
-    """(z, plateau mean p*) along the far wall: every point probe on it (p1, p2, wall_z*), a dry
-    sample counting as zero, averaged over the plateau window."""
+    """(z, plateau mean p*) along the far wall: every point probe on it (p1, p2, wall_z*), averaged
+    over the plateau window's samples in which the probe is wet (probe_series drops dry rows)."""
     out = []
     for key in cols:
         if not key.endswith("_Pa") or not (key.startswith("wall_z") or key in ("p1_Pa", "p2_Pa")):

@@ -10,7 +10,7 @@ the displacement |r(t) - r(T0)| in units of d0 (the run's manifest): its mean, m
 percentile and largest value, and the mean over the particles that started within 3 d0 of the
 highest fluid particle (the free surface) and over the rest. d0 is the resolved scene's
 (RUN_DIR/scene.yaml). With --json the same rows go to FILE.
-Lost particles (outside the domain) are left out of the statistics from the snapshot they leave on.
+Lost particles stay in the snapshots where they left the domain and are counted like the rest.
 Used by cases/still_water/README.md: still water in a closed tank should not drift.
 """
 import argparse

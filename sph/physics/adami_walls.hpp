@@ -25,7 +25,7 @@
 // between the first fluid row and the first layer, so the built state and a fluid resting on the wall
 // never feel it) with the potential
 //   Phi(r) = e (1 - r/r0)^2,  a_a = 2 e (1 - r/r0) / r0  (r_a - r_b)/r,  e = (s c0)^2 / 2,
-// which stops a particle arriving at s c0, s = walls.guard_speed_coef (default 0.25: 4.9 sqrt(gH) at
+// which stops a particle arriving at s c0, s = walls.guard_speed_coef (default 0.25: 5 sqrt(gH) at
 // c0 = 20 sqrt(gH), above a dam-break front's 2 sqrt(gH); 4.5 m/s at the LNEC scenes' c0 =
 // 10 sqrt(g d), above the 3.1 m/s of their overtopping falling 0.42 m into the dry tank, which went
 // through the tank floor at s = 0.14). guard_acceleration; summed in add_adami_guard
@@ -59,7 +59,7 @@ struct AdamiWalls {
   double paddle_u_m_s = 0.0;
   double paddle_a_m_s2 = 0.0;
   double guard_range_m = 0.0;         // r0 = kGuardRangeInD0 d0
-  double guard_energy_m2_s2 = 0.0;    // e = kGuardEnergyInC0Squared c0^2
+  double guard_energy_m2_s2 = 0.0;    // e = (walls.guard_speed_coef c0)^2 / 2 (guard_energy_of)
   // delta-SPH's diffusion between fluid and boundary particles (walls.delta_sph_across_wall).
   bool delta_sph_across_wall = true;
 
