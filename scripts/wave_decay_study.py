@@ -25,7 +25,7 @@ run with SIGTERM (the flume writes a checkpoint and its series) so that a partia
 analysed; gauges whose window holds less than one whole period are left out.
 
 Usage:
-  /usr/bin/python3 scripts/wave_decay_study.py [--flume build/flume] [--runs-dir /work/runs/decay]
+  /usr/bin/python3 scripts/wave_decay_study.py [--flume build/flume] [--runs-dir runs/wave_decay]
       [--variants base,alpha0001,...] [--no-run] [--time-limit-s S]
       [--png docs/img/wave_decay.png] [--json RUNS_DIR/wave_decay_results.json]
 Prints a markdown table of the results.
@@ -389,7 +389,7 @@ def plot(results, png):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--flume", default=os.path.join(REPO, "build", "flume"))
-    ap.add_argument("--runs-dir", default="/work/runs/decay")
+    ap.add_argument("--runs-dir", default=os.path.join("runs", "wave_decay"))
     ap.add_argument("--variants", default=",".join(v[0] for v in VARIANTS))
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--no-run", action="store_true", help="only analyse the runs that exist")
