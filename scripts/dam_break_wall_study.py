@@ -41,7 +41,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import read_csv, scene_with_d0  # noqa: E402
+from flume_series import read_csv, resolved_scene, scene_with_d0  # noqa: E402
 
 H_M = 0.6
 G_M_S2 = 9.81
@@ -140,17 +140,14 @@ def probe_series(cols, probe):
     return t_out, p_out
 
 
-def plateau_profile(cols):
-    """(z, plateau mean p*) along the far wall: every point probe on it (p1, p2, wall_z*), averaged
-    over the plateau window's samples in which the probe is wet (probe_series drops dry rows)."""
+def plateau_profile(cols, probe_heights):
+    """(z, plateau mean p*) along the far wall: the probes p1, p2 and wall_z* at their heights
+    (probe_heights: name -> z_m from the run's scene), averaged over the plateau window's samples in
+    which the probe is wet (probe_series drops dry rows)."""
     out = []
-    for key in cols:
-        if not key.endswith("_Pa") or not (key.startswith("wall_z") or key in ("p1_Pa", "p2_Pa")):
+    for name, z in probe_heights.items():
+        if not (name.startswith("wall_z") or name in ("p1", "p2")):
             continue
-        name = key[:-3]
-        z = {"p1": 0.16, "p2": 0.584}.get(name)
-        if z is None:
-            z = int(name[len("wall_z"):]) / 1000.0
         t, p = probe_series(cols, name)
         inside = [v for ti, v in zip(t, p) if PLATEAU[0] <= ti <= PLATEAU[1]]
         if inside:
@@ -204,7 +201,9 @@ def main():
             m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / ref["plateau_p_star"] - 1.0
             m["max_over_twice_experiment"] = m["max_p_star"] / (2.0 * ref["max_p_star"])
             results["readings"].setdefault(probe, {})[f"{d0_mm:g}"] = m
-        profile = plateau_profile(cols)
+        scene = resolved_scene(os.path.join(run_dir, "scene.yaml"), args.flume)
+        heights = {pr["name"]: pr["z_m"] for pr in scene["probes"] if pr["kind"] == "point_pressure"}
+        profile = plateau_profile(cols, heights)
         if profile:
             axes[1][1].plot([p for _, p in profile], [z for z, _ in profile], "-o", ms=3, lw=1, label=label)
             results.setdefault("plateau_profile", {})[f"{d0_mm:g}"] = [{"z_m": z, "p_star": p} for z, p in profile]

@@ -5,13 +5,27 @@ leave a short last line). scene_with_d0(scene, d0_m, path): a copy of a scene wi
 `d0_m:` line set (the resolution studies). wave_number_per_m, biesel_height_over_stroke: the dispersion relation
 omega^2 = g k tanh(kh) (Newton from the deep-water value) and the piston transfer function
 H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) (Dean & Dalrymple 1991, ch. 6).
+resolved_scene(scene_path, flume=None): the scene as flume loads it, every default filled in
+(`flume check SCENE --resolved --json`; flume defaults to build/flume of this repository).
 """
 import csv
+import json
 import math
+import os
+import subprocess
 
 import numpy as np
 
 GRAVITY_M_S2 = 9.81
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def resolved_scene(scene_path, flume=None):
+    """The scene as flume loads it, every default filled in (`flume check --resolved --json`)."""
+    flume = flume or os.path.join(REPO, "build", "flume")
+    out = subprocess.run([flume, "check", scene_path, "--resolved", "--json"], check=True,
+                         capture_output=True, text=True)
+    return json.loads(out.stdout)
 
 
 def read_csv(path):

@@ -44,7 +44,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import biesel_height_over_stroke, read_csv, wave_number_per_m  # noqa: E402
+from flume_series import biesel_height_over_stroke, read_csv, resolved_scene, wave_number_per_m  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE_DIR = os.path.join(REPO, "cases", "wave_decay")
@@ -92,14 +92,6 @@ def group_velocity_m_s(period_s, depth_m):
     c = 2 * math.pi / period_s / k
     kh2 = 2 * k * depth_m
     return 0.5 * c * (1 + kh2 / math.sinh(kh2))
-
-
-def resolved_scene(scene_path, flume=None):
-    """The scene as flume loads it, every default filled in (`flume check --resolved --json`)."""
-    flume = flume or os.path.join(REPO, "build", "flume")
-    out = subprocess.run([flume, "check", scene_path, "--resolved", "--json"], check=True,
-                         capture_output=True, text=True)
-    return json.loads(out.stdout)
 
 
 def scene_parameters(scene_path, flume=None):
