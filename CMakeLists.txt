@@ -16,6 +16,7 @@ endif()
 option(COFLUME_TESTS "Build the unit and validation tests" ON)
 option(COFLUME_BENCH "Build the benchmark programs" ON)
 option(COFLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COFLUME_PORTABLE "Also build the flume for x86-64 CPUs without AVX2 (sph/CMakeLists.txt)" ON)
 
 # Release flags: -O3 plus -fno-math-errno so that sqrt in the pair loops vectorises (a sqrt that may
 # set errno blocks it with g++). No -ffast-math: results must stay bit-reproducible and IEEE.
@@ -63,6 +64,7 @@ endif()
 # the example cases and the docs.
 include(GNUInstallDirs)
 install(TARGETS flume RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${COFLUME_FLUME_VARIANTS} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/coflume)
 install(FILES ${PROJECT_BINARY_DIR}/coflume_piston_controller.fmu DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/fmu)
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/coflume/scripts USE_SOURCE_PERMISSIONS
         FILES_MATCHING PATTERN "*.py" PATTERN "*.sh")

@@ -3,7 +3,7 @@
 find_package(tinyxml2 REQUIRED)  # XML: the snapshot XDMF tests read it back (and FMU model descriptions)
 find_package(ZLIB REQUIRED)      # CRC-32 of checkpoints
 file(GLOB_RECURSE COFLUME_COUPLING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER COFLUME_COUPLING_SOURCES EXCLUDE REGEX "/(app|fmu_export)/")
+list(FILTER COFLUME_COUPLING_SOURCES EXCLUDE REGEX "/(app|fmu_export|launcher)/")
 add_library(coflume_coupling STATIC ${COFLUME_COUPLING_SOURCES})
 target_include_directories(coflume_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(coflume_coupling PRIVATE COFLUME_VERSION="${PROJECT_VERSION}")
@@ -16,14 +16,34 @@ add_custom_target(coflume_commit
   COMMENT "Recording the git commit")
 add_dependencies(coflume_coupling coflume_commit)
 target_include_directories(coflume_coupling PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(coflume_coupling PUBLIC coflume_sph coflume_wavemaker yaml-cpp fmt::fmt
+# The fluid's headers only: each program links the coflume_sph_* of its instruction-set level after
+# this library (sph/CMakeLists.txt).
+target_link_libraries(coflume_coupling PUBLIC coflume_sph_headers coflume_wavemaker yaml-cpp fmt::fmt
   nlohmann_json::nlohmann_json tinyxml2::tinyxml2 ZLIB::ZLIB ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES} ${CMAKE_DL_LIBS})
 
+# The flume program once per instruction-set level, flume-<level> (flume-x86-64-v3 on coflume_sph,
+# flume-x86-64 on coflume_sph_x86_64), and the `flume` command that starts the best one this CPU
+# runs (coupling/launcher/flume_launcher.cpp). Built beside each other in the build folder; installed
+# as bin/flume and libexec/coflume/flume-<level>.
 file(GLOB COFLUME_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(flume ${COFLUME_APP_SOURCES})
-target_link_libraries(flume PRIVATE coflume_coupling CLI11::CLI11)
-target_compile_definitions(flume PRIVATE COFLUME_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+add_library(coflume_app OBJECT ${COFLUME_APP_SOURCES})   # compiled once, linked into each flume-<level>
+target_link_libraries(coflume_app PUBLIC coflume_coupling CLI11::CLI11)
+target_compile_definitions(coflume_app PRIVATE COFLUME_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+set(COFLUME_FLUME_VARIANTS "")
+function(coflume_flume_variant isa sph_library)
+  add_executable(flume-${isa} $<TARGET_OBJECTS:coflume_app>)
+  target_link_libraries(flume-${isa} PRIVATE coflume_coupling ${sph_library} CLI11::CLI11)
+  set_target_properties(flume-${isa} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  add_dependencies(flume flume-${isa})
+  set(COFLUME_FLUME_VARIANTS ${COFLUME_FLUME_VARIANTS} flume-${isa} PARENT_SCOPE)
+endfunction()
+add_executable(flume ${CMAKE_CURRENT_SOURCE_DIR}/launcher/flume_launcher.cpp)
 set_target_properties(flume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+coflume_flume_variant(x86-64-v3 coflume_sph)
+if(COFLUME_PORTABLE)
+  coflume_flume_variant(x86-64 coflume_sph_x86_64)
+endif()
+set(COFLUME_FLUME_VARIANTS ${COFLUME_FLUME_VARIANTS} PARENT_SCOPE)
 
 # FMU import: libzip (unpack), tinyxml2 (modelDescription.xml), dl (load the binary).
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

@@ -6,8 +6,7 @@ usage: scripts/dam_break_wall_study.py [--flume build/flume] [--scene cases/dam_
                                        [--analyse-only] [--png docs/img/dam_break_wall_pressure.png]
                                        [--json docs/dam_break_wall_results.json]
 
-For each d0: writes the scene with its top-level `d0_m:` line replaced into RUNS/d0_<mm>mm.yaml and
-runs `flume run` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
+For each d0: runs `flume run SCENE --set d0_m=D0` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
 that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
 monitor trip say, runs again from the start). Then reads the probes p1 (z = 0.16 m) and p2
 (z = 0.584 m) of every run, the mean of P1's sensor face p1_face_* (z = 0.151-0.160 m; the scene's
@@ -41,7 +40,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import read_csv, resolved_scene, scene_with_d0  # noqa: E402
+from flume_series import read_csv, resolved_scene  # noqa: E402
 
 H_M = 0.6
 G_M_S2 = 9.81
@@ -101,7 +100,6 @@ def run_status(run_dir):
 def run(args, d0_mm):
     name = f"d0_{d0_mm:g}mm"
     run_dir = os.path.join(args.runs, name)
-    scene = os.path.join(args.runs, name + ".yaml")
     if run_status(run_dir) == "completed":
         return run_dir
     os.makedirs(args.runs, exist_ok=True)
@@ -110,8 +108,7 @@ def run(args, d0_mm):
     if resumable:
         cmd = [args.flume, "run", "--resume", run_dir]
     else:
-        scene_with_d0(args.scene, d0_mm / 1000.0, scene)
-        cmd = [args.flume, "run", scene, "--out", run_dir, "--overwrite"]
+        cmd = [args.flume, "run", args.scene, "--set", f"d0_m={d0_mm / 1000.0!r}", "--out", run_dir, "--overwrite"]
     cmd += ["--threads", str(args.threads), "--quiet"]
     print(" ".join(cmd), flush=True)
     rc = subprocess.call(cmd)

@@ -25,16 +25,15 @@ import argparse
 import csv
 import glob
 import json
-import math
 import os
 import sys
 
 import numpy as np
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SHARED = os.path.join(os.path.dirname(REPO), "shared")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lnec_scene  # noqa: E402
+from flume_series import linear_theory  # noqa: E402
 
 PERIOD_S = lnec_scene.WAVE_PERIOD_S
 RATE_WINDOW_S = PERIOD_S / 20.0
@@ -42,22 +41,14 @@ RATE_THRESHOLD_FRACTION = 0.05
 MERGE_GAP_S = PERIOD_S / 3.0
 MAX_EVENT_S = 0.75 * PERIOD_S   # a merged event never spans more: waves come one period apart
 MIN_EVENT_FRACTION = 0.10
-GRAVITY_M_S2 = 9.81
 
 
 def reference_overtopping():
-    """Table 2 of the study, cumulative (lnec_overtopping.csv)."""
-    candidates = [os.path.join(SHARED, "reference", "lnec_overtopping.csv"),
-                  "/work/shared/reference/lnec_overtopping.csv"]
-    for path in candidates:
-        if os.path.exists(path):
-            with open(path) as f:
-                rows = list(csv.DictReader(f))
-            return ([float(r["experiment_cumulative_m3_per_m"]) for r in rows],
-                    [float(r["seed_sph_cumulative_m3_per_m"]) for r in rows])
-    # The values of the study's Table 2 (kept here too so the script runs without ../shared).
-    return ([0.0130, 0.0238, 0.0398, 0.0534, 0.0613, 0.0688],
-            [0.0093, 0.0227, 0.0353, 0.0527, 0.0584, 0.0634])
+    """Table 2 of the study, cumulative (tests/data/lnec_overtopping.csv, provenance in its README)."""
+    with open(os.path.join(REPO, "tests", "data", "lnec_overtopping.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return ([float(r["experiment_cumulative_m3_per_m"]) for r in rows],
+            [float(r["seed_sph_cumulative_m3_per_m"]) for r in rows])
 
 
 def read_probes(run_dir):
@@ -156,24 +147,23 @@ def zero_up_crossing_heights(t, eta, t0, t1):
     return [float(e[a:b + 1].max() - e[a:b + 1].min()) for a, b in zip(up[:-1], up[1:])]
 
 
+def linear_theory_of_the_case():
+    return linear_theory(PERIOD_S, lnec_scene.DEPTH_M, lnec_scene.WAVE_HEIGHT_M)
+
+
 def theory_window_s(x_m):
     """[start, end] of the comparison window at a gauge: from the arrival of the wave front at the
     group velocity after the ramp, for two periods (the structure's reflection overlaps at G2-G3)."""
-    cg = 1.201  # m/s, linear theory for T = 1.3 s, d = 0.325 m (reference file)
+    cg = linear_theory_of_the_case()["group_velocity_m_per_s"]
     start = x_m / cg + lnec_scene.DEFAULTS["ramp_duration_s"]
     return start, start + 2.0 * PERIOD_S
 
 
 def stokes_second_order():
-    """Crest and trough of a Stokes 2nd-order wave of height H (the wavemaker doc's formula, a2)."""
-    h, H, T = lnec_scene.DEPTH_M, lnec_scene.WAVE_HEIGHT_M, PERIOD_S
-    w = 2 * math.pi / T
-    k = w * w / GRAVITY_M_S2
-    for _ in range(100):
-        k = w * w / (GRAVITY_M_S2 * math.tanh(k * h))
-    kh = k * h
-    a2 = k * H * H / 16.0 * math.cosh(kh) * (2 + math.cosh(2 * kh)) / math.sinh(kh) ** 3
-    return {"height_m": H, "crest_m": H / 2 + a2, "trough_m": -(H / 2 - a2), "a2_m": a2, "k_per_m": k}
+    """Crest and trough of a Stokes 2nd-order wave of height H (`flume theory`'s second harmonic a2)."""
+    theory = linear_theory_of_the_case()
+    H, a2 = lnec_scene.WAVE_HEIGHT_M, theory["stokes_second_harmonic_m"]
+    return {"height_m": H, "crest_m": H / 2 + a2, "trough_m": -(H / 2 - a2), "a2_m": a2, "k_per_m": theory["k_per_m"]}
 
 
 def wave_heights(series):

@@ -31,9 +31,10 @@ def main():
     p.add_argument("--from-s", type=float, default=10.0)
     p.add_argument("--title", default="Paddle mean over one period")
     p.add_argument("--png", required=True)
+    p.add_argument("--flume", default=None, help="the flume command (default: build/flume of this repository)")
     a = p.parse_args()
 
-    stroke = piston_stroke_m(a.target_height_m, a.period_s, a.depth_m)
+    stroke = piston_stroke_m(a.flume, a.target_height_m, a.period_s, a.depth_m)
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for spec in a.folders:
         folder, _, label = (spec, "", "") if os.path.isdir(spec) else spec.partition("=")

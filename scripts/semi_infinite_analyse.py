@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import biesel_height_over_stroke, read_csv  # noqa: E402
+from flume_series import linear_theory, read_csv  # noqa: E402
 
 
 def incident_height(flume, run_dir, period_s, t0, t1):
@@ -39,9 +39,9 @@ def incident_height(flume, run_dir, period_s, t0, t1):
     return r["incident_height_m"], r["reflection_coefficient"]
 
 
-def piston_stroke_m(height_m, period_s, depth_m, g=9.81):
-    """Nominal stroke S of the piston for a wave of height H (Biesel transfer function)."""
-    return height_m / biesel_height_over_stroke(period_s, depth_m, g)
+def piston_stroke_m(flume, height_m, period_s, depth_m):
+    """Nominal stroke S of the piston for a wave of height H (Biesel transfer function, `flume theory`)."""
+    return linear_theory(period_s, depth_m, height_m, flume)["stroke_m"]
 
 
 def paddle_mean(run_dir, period_s):
@@ -68,7 +68,7 @@ def analyse(flume, run_dir, period_s, target_m, from_s, depth_m, paddle_only=Fal
     after = t_mean >= from_s
     after_x = (t_x >= from_s)
     observed_stroke = float(x[after_x].max() - x[after_x].min()) if after_x.any() else float("nan")
-    stroke = float(piston_stroke_m(target_m, period_s, depth_m))
+    stroke = float(piston_stroke_m(flume, target_m, period_s, depth_m))
     periods = (t_end - from_s) / period_s
     max_mean = float(np.abs(mean[after]).max()) if after.any() else float("nan")
     result = {

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the Debian package from a build folder (cpack -G DEB) and checks it as a user gets it:
 # its Depends name the shared libraries' packages (computed by dpkg-shlibdeps), its files unpack to
-# /usr/bin/flume, /usr/share/coflume/{fmu,scripts,cases} and /usr/share/doc/coflume; and the flume
-# it holds runs the dam-break scene for a few steps and the controller design tool (finding its
+# /usr/bin/flume, /usr/libexec/coflume/flume-{x86-64-v3,x86-64}, /usr/share/coflume/{fmu,scripts,cases}
+# and /usr/share/doc/coflume; and the flume it holds (each instruction-set level) runs the dam-break scene for a few steps and the controller design tool (finding its
 # installed plot script) from a folder outside the source and build trees.
 # As root on a system without a flume in /usr/bin (a fresh CI tree), the package is also installed
 # with `apt-get install ./coflume_*.deb`, used the same way and removed again.
@@ -24,7 +24,8 @@ use() {   # use PREFIX: the packaged flume, from a scratch folder
   local prefix="$1" here
   here="$(mktemp -d -p "$work")"
   (cd "$here" &&
-    "$prefix/bin/flume" --version > /dev/null &&
+    COFLUME_ISA=x86-64-v3 "$prefix/bin/flume" --version | grep -q "built for x86-64-v3)" &&
+    COFLUME_ISA=x86-64 "$prefix/bin/flume" --version | grep -q "built for x86-64)" &&
     "$prefix/bin/flume" run "$prefix/share/coflume/cases/dam_break/collapse.yaml" --out run --quiet \
       --threads 1 --stop-after-steps 5 > /dev/null &&
     grep -q '"status": "stopped"' run/manifest.json &&

@@ -45,7 +45,7 @@ start_s=$(date +%s)
 cmake -S . -B "$build" -G Ninja -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$opt -g1" -DCMAKE_C_FLAGS_DEBUG="$opt -g1" \
   -DCOFLUME_SOLVER_COMPILE_OPTIONS="$solver_opt" \
-  -DCOFLUME_SANITIZE=ON -DCOFLUME_BENCH=OFF -DCOFLUME_FUZZ=OFF >/dev/null
+  -DCOFLUME_SANITIZE=ON -DCOFLUME_BENCH=OFF -DCOFLUME_FUZZ=OFF -DCOFLUME_PORTABLE=OFF >/dev/null
 cmake --build "$build" -j "$jobs" --target sph_tests wavemaker_tests coupling_tests
 build_s=$(date +%s)
 

@@ -44,7 +44,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import biesel_height_over_stroke, read_csv, resolved_scene, wave_number_per_m  # noqa: E402
+from flume_series import linear_theory, read_csv, resolved_scene  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE_DIR = os.path.join(REPO, "cases", "wave_decay")
@@ -85,13 +85,6 @@ VARIANTS = [
     ("wide_kernel_adami", "best_hcoef16_alpha001 with Adami walls, free slip"),
     ("wide_kernel_dynamic", "best_hcoef16_alpha001 with dynamic boundary particles (5 layers)"),
 ]
-
-
-def group_velocity_m_s(period_s, depth_m):
-    k = wave_number_per_m(period_s, depth_m)
-    c = 2 * math.pi / period_s / k
-    kh2 = 2 * k * depth_m
-    return 0.5 * c * (1 + kh2 / math.sinh(kh2))
 
 
 def scene_parameters(scene_path, flume=None):
@@ -173,8 +166,8 @@ def analyse(name, label, run_dir, scene_path, flume=None):
     probes = read_csv(os.path.join(run_dir, "probes.csv"))
     exchange = read_csv(os.path.join(run_dir, "exchange.csv"))
     omega = 2 * math.pi / PERIOD_S
-    cg = group_velocity_m_s(PERIOD_S, DEPTH_M)
-    k = wave_number_per_m(PERIOD_S, DEPTH_M)
+    theory = linear_theory(PERIOD_S, DEPTH_M, HEIGHT_M, flume)
+    cg, k = theory["group_velocity_m_per_s"], theory["k_per_m"]
     t = probes["t_s"]
     t_last = float(t[-1])
 
@@ -183,7 +176,7 @@ def analyse(name, label, run_dir, scene_path, flume=None):
     n_p, a_p, b_p = whole_period_window(RAMP_S, float(tx[-1]), PERIOD_S)
     sel = (tx >= a_p) & (tx <= b_p)
     paddle_amp_m = harmonic_fit(tx[sel], x[sel], omega)[0] if n_p >= 1 else float("nan")
-    generated_amp_m = biesel_height_over_stroke(PERIOD_S, DEPTH_M) * paddle_amp_m
+    generated_amp_m = theory["c0_piston_H_over_S"] * paddle_amp_m
 
     # The paddle gauge (0.04 m in front of the moving paddle), from the end of the ramp to the return of
     # the reflection. Its evanescent part is in quadrature with the progressive one and adds < 0.2 % to
@@ -302,7 +295,7 @@ def vorticity_stats(snapshot_path):
 
 
 def vorticity_check(flume, names, runs_dir, threads):
-    k = wave_number_per_m(PERIOD_S, DEPTH_M)
+    k = linear_theory(PERIOD_S, DEPTH_M, HEIGHT_M, flume)["k_per_m"]
     strain_rate = HEIGHT_M / 2 * (2 * math.pi / PERIOD_S) * k
     rows = []
     for name in names:

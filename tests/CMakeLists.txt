@@ -51,3 +51,13 @@ add_test(NAME ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDra
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/paraview_test.sh $<TARGET_FILE:flume> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDrawsTheFluid
                      PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The x86-64 flume and fluid library on an emulated CPU without AVX (qemu-user, Nehalem): the v3
+# flume must fault there, `flume` must choose the x86-64 one, the fluid's tests pass, and a run is
+# bit-identical to the same run here. Skipped without qemu-x86_64 (scripts/setup.sh installs it).
+if(COFLUME_PORTABLE)
+  add_test(NAME PortableCpu.FlumeChoosesAndRunsTheX86_64BuildOnAnEmulatedCpuWithoutAvx
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/portable_cpu_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(PortableCpu.FlumeChoosesAndRunsTheX86_64BuildOnAnEmulatedCpuWithoutAvx
+                       PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endif()

@@ -11,6 +11,13 @@ prefix="$work/prefix"
 cmake --install "$build" --prefix "$prefix" > /dev/null
 cd "$work"
 test -x "$prefix/bin/flume"
+test -x "$prefix/libexec/coflume/flume-x86-64-v3"
+# The command finds the program of each level where it is installed (coupling/launcher).
+for level in x86-64-v3 x86-64; do
+  if [[ -x "$prefix/libexec/coflume/flume-$level" ]]; then
+    COFLUME_ISA=$level "$prefix/bin/flume" --version | grep -q "built for $level)"
+  fi
+done
 test -f "$prefix/share/coflume/fmu/coflume_piston_controller.fmu"
 test -f "$prefix/share/coflume/scripts/plot_controller.py"
 "$prefix/bin/flume" run "$prefix/share/coflume/cases/dam_break/collapse.yaml" --out run --quiet --threads 1 \

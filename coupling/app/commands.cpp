@@ -23,6 +23,8 @@ std::filesystem::path find_script(const std::string& file_name, const std::strin
     candidates.push_back(exe.parent_path() / "scripts" / file_name);
     candidates.push_back(exe.parent_path().parent_path() / "scripts" / file_name);
     candidates.push_back(exe.parent_path().parent_path() / "share" / "coflume" / "scripts" / file_name);
+    // Installed, this program is PREFIX/libexec/coflume/flume-<level> (coupling/launcher).
+    candidates.push_back(exe.parent_path().parent_path().parent_path() / "share" / "coflume" / "scripts" / file_name);
   }
   candidates.push_back(fs::path(COFLUME_SOURCE_SCRIPTS_DIR) / file_name);
   for (const auto& c : candidates)

@@ -35,7 +35,8 @@ std::vector<scene::SceneSetting> scene_settings(const std::vector<std::string>& 
 
 // A script of scripts/ (e.g. plot_controller.py): `given` when not empty, else the first that exists
 // of ./scripts, beside the executable, PREFIX/scripts, the installed PREFIX/share/coflume/scripts
-// and the scripts of the source tree flume was built from; empty when none does.
+// (seen from PREFIX/bin or from PREFIX/libexec/coflume, where the installed flume-<level> programs
+// are) and the scripts of the source tree flume was built from; empty when none does.
 std::filesystem::path find_script(const std::string& file_name, const std::string& given);
 
 void set_exit_code(int code);

@@ -1,6 +1,7 @@
 // The `flume` command: one CLI11 app, each subcommand registered by its own file in coupling/app/.
 #include "coupling/app/commands.hpp"
 #include "coupling/version.hpp"
+#include "sph/core/rate_evaluation.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
   prefer_passive_waiting(argv);
   CLI::App app{"flume: a co-simulated numerical wave flume (2D SPH fluid + piston wavemaker controller)"};
   app.set_version_flag("--version", "flume " + std::string(coflume::version()) + " (commit " +
-                                        std::string(coflume::commit()) + ")");
+                                        std::string(coflume::commit()) + ", built for " +
+                                        coflume::sph::instruction_set_level() + ")");
   app.require_subcommand(1);
   coflume::app::register_all_commands(app);
   try {

@@ -31,6 +31,7 @@ nlohmann::json machine_description() {
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   const char* spin_count = std::getenv("GOMP_SPINCOUNT");
   nlohmann::json machine{{"cpu", cpu}, {"simd_lanes", sph::lane_width_name(sph::fastest_lane_width())},
+                         {"instruction_set", sph::instruction_set_level()},
                          {"logical_cores", std::thread::hardware_concurrency()},
                          {"omp_wait_policy", wait_policy ? std::string(wait_policy) : std::string("libgomp default")}};
   if (spin_count) machine["gomp_spincount"] = std::string(spin_count);

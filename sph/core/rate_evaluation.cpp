@@ -12,6 +12,12 @@
 namespace coflume::sph {
 
 LaneWidth fastest_lane_width() {
+#if !defined(__AVX2__)
+  // The x86-64 library is for CPUs without AVX2, hence without AVX-512: it keeps its four lanes
+  // everywhere, so that forcing it on a newer CPU (COFLUME_ISA=x86-64, coupling/launcher) computes
+  // what an older one does.
+  return LaneWidth::avx2;
+#endif
   // COFLUME_SPH_LANES=avx2 keeps the four-lane loops on an AVX-512 CPU (comparisons, bench A/B).
   const char* forced = std::getenv("COFLUME_SPH_LANES");
   if (forced != nullptr && std::string(forced) == "avx2") return LaneWidth::avx2;
@@ -21,6 +27,17 @@ LaneWidth fastest_lane_width() {
                       __builtin_cpu_supports("avx512cd");
   return avx512 ? LaneWidth::avx512 : LaneWidth::avx2;
 }
+
+const char* lane_width_name(LaneWidth w) {
+  if (w == LaneWidth::avx512) return "AVX-512";
+#if defined(__AVX2__)
+  return "AVX2";
+#else
+  return "SSE2";
+#endif
+}
+
+const char* instruction_set_level() { return COFLUME_SPH_ISA; }
 
 PairFields pair_fields(const ParticleStore& ps) {
   const bool sps = !ps.sps_xx.empty();

@@ -20,18 +20,21 @@
 
 namespace coflume::sph {
 
-// SIMD width of the density and momentum block loops (sph/core/block_sums.hpp): four doubles with
-// AVX2 (the build's baseline, x86-64-v3), eight with AVX-512 where the CPU has it. The width changes
-// which gatherers share a block, hence (only through the z-band cut on a nearly sorted column, and
-// the compiler's choice of fused multiply-adds) possibly the last bits; for a given width the result
-// is the same for any thread count.
+// SIMD width of the density and momentum block loops (sph/core/block_sums.hpp): four doubles (AVX2
+// in the x86-64-v3 library, SSE2 pairs in the x86-64 one, sph/CMakeLists.txt), eight with AVX-512
+// where the CPU has it. The width changes which gatherers share a block, hence (only through the
+// z-band cut on a nearly sorted column, and the compiler's choice of fused multiply-adds) possibly
+// the last bits; for a given width and library the result is the same for any thread count.
 enum class LaneWidth { avx2, avx512 };
 
-// AVX-512 where the CPU has it (F, DQ, VL, BW, CD), else AVX2; the environment variable
-// COFLUME_SPH_LANES=avx2 forces AVX2.
+// AVX-512 where the CPU has it (F, DQ, VL, BW, CD), else four lanes; the environment variable
+// COFLUME_SPH_LANES=avx2 forces four lanes.
 LaneWidth fastest_lane_width();
-// "AVX2" or "AVX-512": how the manifest and `flume check` name the lanes.
-inline const char* lane_width_name(LaneWidth w) { return w == LaneWidth::avx512 ? "AVX-512" : "AVX2"; }
+// "AVX2", "SSE2" (four lanes in the x86-64 library) or "AVX-512": how the manifest and `flume check`
+// name the lanes.
+const char* lane_width_name(LaneWidth w);
+// The instruction-set level this library was compiled for: "x86-64-v3" or "x86-64".
+const char* instruction_set_level();
 
 // What the rate passes need besides the particles: the chosen terms, built once from the setup.
 struct RateModel {

@@ -1,4 +1,4 @@
-coflume_module_tests(coupling_tests coflume_coupling)
+coflume_module_tests(coupling_tests coflume_coupling coflume_sph)
 # The FMU tests load the FMUs and fixtures built in coupling/CMakeLists.txt.
 if(TARGET coupling_tests)
   add_dependencies(coupling_tests coflume_test_oscillator_fmu coflume_piston_controller_fmu

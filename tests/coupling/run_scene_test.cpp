@@ -179,7 +179,8 @@ TEST(FlumeCommand, VersionAndManifestNameTheCommit) {
   std::string line;
   std::getline(in, line);
   std::smatch m;
-  ASSERT_TRUE(std::regex_match(line, m, std::regex(R"(flume (\d+\.\d+\.\d+) \(commit ([0-9a-f]{12}(-dirty)?|unknown)\))")))
+  ASSERT_TRUE(std::regex_match(
+      line, m, std::regex(R"(flume (\d+\.\d+\.\d+) \(commit ([0-9a-f]{12}(-dirty)?|unknown), built for (x86-64(-v3)?)\))")))
       << line;
   const std::string commit = m[2];
   const fs::path head = fresh_dir("head.txt");
@@ -196,6 +197,40 @@ TEST(FlumeCommand, VersionAndManifestNameTheCommit) {
   const nlohmann::json manifest = nlohmann::json::parse(mf);
   EXPECT_EQ(manifest.at("coflume_version").get<std::string>(), std::string(m[1]));
   EXPECT_EQ(manifest.at("coflume_commit").get<std::string>(), commit);
+  // The flume the command started and this test's fluid library: both the best level this CPU has.
+  EXPECT_EQ(std::string(m[4]), sph::instruction_set_level());
+  EXPECT_EQ(manifest.at("machine").at("instruction_set").get<std::string>(), sph::instruction_set_level());
+}
+
+// `flume` starts the flume of the best instruction-set level this CPU runs, or the one COFLUME_ISA
+// names (coupling/launcher/flume_launcher.cpp); an unknown level is refused with the levels listed.
+// (The x86-64 flume on a CPU without AVX: tests/portable_cpu_test.sh.)
+TEST(FlumeCommand, StartsTheFlumeOfTheBestOrTheChosenInstructionSetLevel) {
+  const auto version_line = [](const std::string& env, int& rc) {
+    const fs::path txt = fresh_dir("isa_version.txt");
+    rc = std::system((env + " " + kFlume + " --version > " + txt.string() + " 2>&1").c_str());
+    std::ifstream in(txt);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  int rc = 0;
+  const std::string best = __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3" : "x86-64";
+  EXPECT_NE(version_line("env -u COFLUME_ISA", rc).find("built for " + best + ")"), std::string::npos);
+  EXPECT_EQ(rc, 0);
+  if (fs::exists(std::string(COFLUME_BINARY_DIR) + "/flume-x86-64")) {   // COFLUME_PORTABLE
+    EXPECT_NE(version_line("COFLUME_ISA=x86-64", rc).find("built for x86-64)"), std::string::npos);
+    EXPECT_EQ(rc, 0);
+    const fs::path out = fresh_dir("isa_run");
+    ASSERT_EQ(std::system(("COFLUME_ISA=x86-64 " + kFlume + " run " + kTiny + " --out " + out.string() +
+                           " --quiet 2>/dev/null").c_str()), 0);
+    nlohmann::json manifest;
+    std::ifstream(out / "manifest.json") >> manifest;
+    EXPECT_EQ(manifest["machine"]["instruction_set"], "x86-64");
+    EXPECT_EQ(manifest["machine"]["simd_lanes"], "SSE2");
+  }
+  const std::string refused = version_line("COFLUME_ISA=pentium", rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(refused.find("COFLUME_ISA='pentium' is not a level; expected one of x86-64-v3, x86-64"),
+            std::string::npos) << refused;
 }
 
 // flume check times a few steps of the scene itself (the benchmark's figure is one physics on one
