@@ -4,7 +4,9 @@
 // builder (sph/setup) and the solver (sph/fluid.hpp). Plain data, no defaults that hide a choice: the
 // scene schema (coupling/scene) declares every key once with its unit, default and bounds and fills
 // these structs; the numbers below are only there so a test can build a valid setup in a few lines,
-// and they equal the schema's defaults (the seed study's choices).
+// and they equal the schema's defaults (the seed study's choices; tests/coupling/scene_load_test.cpp
+// checks that they agree). One has none: eos.depth_ref_m, which the scene derives from its geometry
+// when it is 0 and the solver requires > 0.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -47,13 +49,17 @@ struct KernelChoice {
   // Kernel gradient correction (Bonet & Lok 1999) of the fluid's neighbour sums in the momentum
   // equation: off (the seed) by default. sph/core/gradient_correction.hpp.
   bool gradient_correction = false;
+
+  bool operator==(const KernelChoice&) const = default;
 };
 
 struct EquationOfState {                 // Tait, seed eq. 6/11
   double gamma = 7.0;
   double c0_coef = 10.0;                 // c0 = c0_coef * sqrt(g * depth_ref)
-  double depth_ref_m = 0.325;            // depth used for c0 (the still-water depth)
+  double depth_ref_m = 0.0;              // depth used for c0 (the still-water depth); must be set (> 0)
   double rho0_kg_m3 = 1000.0;
+
+  bool operator==(const EquationOfState&) const = default;
 };
 
 struct ViscosityChoice {
@@ -62,6 +68,8 @@ struct ViscosityChoice {
   double nu_m2_s = 1.0e-6;               // kinematic viscosity (laminar and the laminar part of SPS)
   double smagorinsky_cs = 0.12;          // SPS (Dalrymple & Rogers 2006)
   double blin_ci = 0.0066;               // SPS isotropic part
+
+  bool operator==(const ViscosityChoice&) const = default;
 };
 
 struct DensityTreatment {
@@ -71,6 +79,8 @@ struct DensityTreatment {
   double within_m = 0.0;                 // distance from those structures
   double delta = 0.1;                    // delta_sph coefficient (Molteni & Colagrossi 2009)
   bool hydrostatic_correction = false;   // delta_sph: diffuse only the non-hydrostatic density
+
+  bool operator==(const DensityTreatment&) const = default;
 };
 
 struct TimeIntegration {
@@ -78,6 +88,8 @@ struct TimeIntegration {
   double cfl = 0.2;                      // Monaghan & Kos (1999) variable dt factor
   double dt_min_s = 1.0e-8;              // below this the run stops: the step has collapsed
   double dt_max_s = 1.0e-3;
+
+  bool operator==(const TimeIntegration&) const = default;
 };
 
 struct WallModel {
@@ -113,11 +125,15 @@ struct WallModel {
   // (sph/physics/repulsive_walls.hpp); the repulsion then only guards (no eps(z) depth term, the
   // seed's floor e_s). Off in the seed.
   bool pressure_term = false;
+
+  bool operator==(const WallModel&) const = default;
 };
 
 struct XsphChoice {
   bool enabled = false;                  // off in the seed (its instabilities, seed p. 6)
   double epsilon = 0.5;
+
+  bool operator==(const XsphChoice&) const = default;
 };
 
 // Run-time health checks after every step (sph/monitors/step_monitors.hpp, docs/stability.md). A
@@ -139,6 +155,8 @@ struct MonitorConfig {
   double energy_tolerance = 0.02;        // [-] allowed growth, times M g (still level - lowest fluid z)
   double paddle_work_margin = 0.25;      // [-] extra allowance, times the integral of |F_paddle U| dt
   int full_check_every_n_steps = 10;     // wall check and good-state copy every N steps (>= 1)
+
+  bool operator==(const MonitorConfig&) const = default;
 };
 
 struct PhysicsConfig {
@@ -161,6 +179,8 @@ struct PhysicsConfig {
   // Precision of the pair arithmetic in the density and momentum sums: "double" (default) or
   // "float" (eight float lanes, faster; positions stay double). sph/core/rate_evaluation.hpp.
   std::string pair_arithmetic = "double";
+
+  bool operator==(const PhysicsConfig&) const = default;
 };
 
 struct FluidSetup {

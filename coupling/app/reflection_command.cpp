@@ -81,7 +81,7 @@ nlohmann::json analyse(const ReflectionArgs& a) {
   const fs::path dir = a.run_dir;
   const scene::Scene s = scene::load_scene((dir / "scene.yaml").string());
   const io::TimeSeries series = io::read_csv_time_series(dir / "probes.csv");
-  const double depth_m = a.depth_m > 0.0 ? a.depth_m : s.physics.eos.depth_ref_m;
+  const double depth_m = a.depth_m > 0.0 ? a.depth_m : scene::still_water_depth_m(s);
   const double omega = 2.0 * std::numbers::pi / a.period_s;
   const double k = wavemaker::wave_number_per_m(omega, depth_m, s.physics.gravity_m_s2);
 
@@ -165,7 +165,7 @@ nlohmann::json analyse_spectral(const ReflectionArgs& a) {
   std::vector<std::vector<double>> eta;
   for (const auto& n : g.names) eta.push_back(wavemaker::resample_uniform(t, series.column(n + "_m"), from_s, dt, count));
   wavemaker::SpectralSeparationOptions o;
-  o.depth_m = a.depth_m > 0.0 ? a.depth_m : s.physics.eos.depth_ref_m;
+  o.depth_m = a.depth_m > 0.0 ? a.depth_m : scene::still_water_depth_m(s);
   o.gravity_m_s2 = s.physics.gravity_m_s2;
   o.segment_s = a.segment_s;
   if (a.band_hz.size() == 2) o.band_lo_hz = a.band_hz[0], o.band_hi_hz = a.band_hz[1];
@@ -312,7 +312,7 @@ void register_reflection_command(CLI::App& app) {
       ->delimiter(',')
       ->expected(2);
   cmd->add_option("--plot-script", a->plot_script, "--spectral: path of plot_reflection_spectrum.py (default: found as flume controller finds its script)");
-  cmd->add_option("--depth-m", a->depth_m, "still-water depth [m] (default: the scene's c0 depth)");
+  cmd->add_option("--depth-m", a->depth_m, "still-water depth [m] (default: the scene's, linear.depth_m or physics.equation_of_state.depth_ref_m)");
   cmd->add_option("--gauges", a->gauges, "surface_elevation probes to use (default: all)")->delimiter(',');
   cmd->add_option("--from-s", a->from_s, "start of the analysis window [s]");
   cmd->add_option("--to-s", a->to_s, "end of the window [s] (default: end of the record)");

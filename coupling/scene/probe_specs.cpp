@@ -21,6 +21,10 @@ sph::ProbeSpec to_spec(const ProbeRequest& p, const Scene& s) {
 }
 }  // namespace
 
+double still_water_depth_m(const Scene& scene) {
+  return scene.fluid == "linear" ? scene.linear.depth_m : scene.physics.eos.depth_ref_m;
+}
+
 const ProbeRequest* find_absorption_gauge(const std::vector<ProbeRequest>& probes) {
   const auto gauge = std::find_if(probes.begin(), probes.end(),
                                   [](const ProbeRequest& p) { return p.kind == "paddle_surface_elevation"; });

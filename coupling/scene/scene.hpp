@@ -117,6 +117,11 @@ std::string resolved_scene_yaml(const ResolvedValue& resolved);
 Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
                                     const std::vector<std::pair<std::string, std::string>>& overrides);
 
+// The scene's still-water depth at the paddle: linear.depth_m for the linear fluid, the depth of the
+// speed of sound (physics.equation_of_state.depth_ref_m, by default the still-water depth above the
+// lowest fill vertex) for SPH. The controller's default depth and `flume reflection`'s.
+double still_water_depth_m(const Scene& scene);
+
 // Builds the SPH initial state for the scene; geometry problems become SceneErrors that name the
 // offending wall or fill.
 sph::FluidSetup build_fluid_setup(const Scene& scene);

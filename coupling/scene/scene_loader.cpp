@@ -58,7 +58,7 @@ void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, cons
                      fmt::format("expected the offset of the paddle_surface_elevation probe '{}' "
                                  "({:g} m), got {:g} m",
                                  gauge->name, gauge->offset_m, c.gauge_distance_m));
-  if (c.depth_m == 0.0) c.depth_m = s.fluid == "linear" ? s.linear.depth_m : s.physics.eos.depth_ref_m;
+  if (c.depth_m == 0.0) c.depth_m = still_water_depth_m(s);
   c.gravity_m_per_s2 = s.physics.gravity_m_s2;
   try {
     const wavemaker::PistonController probe(c);

@@ -44,6 +44,31 @@ TEST(SceneLoad, StillWaterSceneLoadsWithSeedDefaults) {
   EXPECT_DOUBLE_EQ(s.probes[1].z_m, 0.05);
 }
 
+// The defaults are declared in the schema (coupling/scene/scene_schema.cpp) and, so that a solver
+// test can build a setup in a few lines, in sph/fluid_setup.hpp: a scene that says nothing of its
+// physics gets exactly the structs' defaults, section by section (eos.depth_ref_m is 0 in both, and
+// the loader then derives it from the geometry: here the 0.2 m of water above the floor).
+TEST(SceneLoad, SchemaDefaultsAreTheFluidSetupDefaults) {
+  std::ifstream in(std::string(COFLUME_SOURCE_DIR) + "/tests/coupling/scenes/tiny_tank.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string physics = "physics:\n  viscosity: {name: artificial_viscosity, alpha: 0.02}\n";
+  ASSERT_NE(text.find(physics), std::string::npos);
+  text.erase(text.find(physics), physics.size());
+  Scene s = load_scene_text(text, "tiny_tank.yaml");
+  EXPECT_DOUBLE_EQ(s.physics.eos.depth_ref_m, 0.2);
+  s.physics.eos.depth_ref_m = 0.0;
+  const sph::PhysicsConfig want;
+  EXPECT_TRUE(s.physics.kernel == want.kernel);
+  EXPECT_TRUE(s.physics.eos == want.eos);
+  EXPECT_TRUE(s.physics.viscosity == want.viscosity);
+  EXPECT_TRUE(s.physics.density == want.density);
+  EXPECT_TRUE(s.physics.time == want.time);
+  EXPECT_TRUE(s.physics.walls == want.walls);
+  EXPECT_TRUE(s.physics.xsph == want.xsph);
+  EXPECT_TRUE(s.physics.monitors == want.monitors);
+  EXPECT_TRUE(s.physics == want);   // and the keys of the physics section itself
+}
+
 TEST(SceneLoad, EveryCaseSceneLoads) {
   for (const auto& dir : std::filesystem::directory_iterator(kCases)) {
     for (const auto& f : std::filesystem::directory_iterator(dir.path())) {

@@ -188,6 +188,7 @@ TEST(NeighbourSearch, NeighboursOfPointMatchBruteForce) {
     setup.particles.push_back(p);
   }
   setup.physics.threads = 1;
+  setup.physics.eos.depth_ref_m = 0.325;   // any valid speed of sound: the search does not use it
   const Fluid fluid(setup);
   const ParticleView v = fluid.particles();
   for (const double radius : {0.005, 0.026, 0.08}) {

@@ -15,9 +15,12 @@ inline Geometry box_tank(double fill_level_m = 0.3) {
   return g;
 }
 
+// The builder's tests need a valid setup, not a particular speed of sound: depth_ref_m (which has
+// no default in sph/fluid_setup.hpp) is the seed flume's 0.325 m.
 inline FluidSetup setup_with_d0(double d0_m) {
   FluidSetup s;
   s.d0_m = d0_m;
+  s.physics.eos.depth_ref_m = 0.325;
   return s;
 }
 
