@@ -203,5 +203,24 @@ TEST(SemiInfiniteFlumeIrregular, TheAbsorbersMeasuredReflectionMatchesItsDesignO
   EXPECT_GT(card.at("budget").at("wave_energy_J_per_m").at("max").get<double>(), 0.0);
 }
 
+
+// `flume reflection` separates with the run's own depth: linear_flume.depth_m for the modal flume
+// (scene::still_water_depth_m), not the SPH equation of state's. At 0.5 m the wave number of
+// T = 1.3 s is the 0.5 m one, and the wall still reflects fully.
+TEST(SemiInfiniteFlume, ReflectionSeparatesWithTheLinearFlumesOwnDepth) {
+  const std::string flume = std::string(COFLUME_BINARY_DIR) + "/flume";
+  const fs::path out = fs::temp_directory_path() / "coflume_semi_infinite_depth_0.5";
+  const fs::path json = fs::temp_directory_path() / "coflume_semi_infinite_depth_0.5.json";
+  const std::string scene = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear.yaml";
+  ASSERT_EQ(std::system((flume + " run " + scene + " --set linear_flume.depth_m=0.5 --set end_time_s=40 --out " +
+                         out.string() + " --overwrite --quiet > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((flume + " reflection " + out.string() + " --period-s 1.3 --from-s 30 > " +
+                         json.string()).c_str()), 0);
+  std::ifstream in(json);
+  const nlohmann::json r = nlohmann::json::parse(in);
+  EXPECT_DOUBLE_EQ(r.at("depth_m").get<double>(), 0.5);
+  EXPECT_NEAR(r.at("reflection_coefficient").get<double>(), 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace coflume::run
