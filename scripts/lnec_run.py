@@ -2,9 +2,10 @@
 """Runs the LNEC breakwater case at a resolution and analyses it against the seed study.
 
   /usr/bin/python3 scripts/lnec_run.py --d0 0.014 --out runs/lnec_h10 [--threads 1] [--absorption]
-        [--second-order] [--crest-z 0.42] [--end-time 12]
+        [--second-order] [--crest-z 0.42] [--end-time 12] [--set 'physics.walls={name: mdbc_walls}' ...]
 
-Writes the scene (scripts/lnec_scene.py) to OUT/scene_input.yaml, runs `flume run` into OUT/run
+Writes the scene (scripts/lnec_scene.py) to OUT/scene_input.yaml, runs `flume run` (with the --set
+settings given) into OUT/run
 (all of flume's outputs: probes.csv with G1-G4, P1, P2, tank, runup; manifest.json; snapshots), then
 scripts/lnec_analyse.py OUT/run: overtopping_per_wave.csv (cumulative per wave against both columns of
 Table 2), analysis.json and the PNG plots. A completed OUT/run is not run again (delete it to rerun).
@@ -32,6 +33,8 @@ def main():
     ap.add_argument("--end-time", type=float, default=lnec_scene.END_TIME_S)
     ap.add_argument("--snapshot-interval", type=float, default=0.25)
     ap.add_argument("--flume", default=os.path.join(os.path.dirname(HERE), "build", "flume"))
+    ap.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                    help="passed to flume run --set (repeatable), e.g. 'physics.walls={name: mdbc_walls}'")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     scene = os.path.join(a.out, "scene_input.yaml")
@@ -43,7 +46,8 @@ def main():
     man = os.path.join(run, "manifest.json")
     done = os.path.exists(man) and json.load(open(man)).get("status") == "completed"
     if not done:
-        rc = subprocess.call([a.flume, "run", scene, "--out", run, "--overwrite", "--threads", str(a.threads)])
+        settings = [arg for kv in a.set for arg in ("--set", kv)]
+        rc = subprocess.call([a.flume, "run", scene, *settings, "--out", run, "--overwrite", "--threads", str(a.threads)])
         if rc != 0:
             sys.exit(f"lnec_run: flume run failed (exit {rc}); see {man}")
     sys.argv = ["lnec_analyse.py", run]

@@ -7,8 +7,10 @@ study, section 3): piston at x = 0, floor, 1:3 ramp from x = 3.62 m, 2:3 face th
 (crest elevation and width, tank size, ramp of the paddle signal) are parameters with documented
 defaults, never constants elsewhere.
 
-Usage: lnec_scene.py [--d0 M] [--absorption] [--physics KEY=VALUE ...] [--end-time S] > scene.yaml
-or import `scene_text(params)`.
+Usage: lnec_scene.py [--d0 M] [--absorption] [--second-order] [--crest-z M] [--end-time S] > scene.yaml
+or import `scene_text(params)`. The scene depends on d0 beyond its `d0_m:` key (the pressure sensors
+sit sensor_nudge_d0 d0 in front of the face, the run-up band is 2 d0 wide), hence a generator rather
+than one scene with `--set d0_m=`; other keys (the physics) are changed with `flume run --set`.
 """
 import argparse
 import math
