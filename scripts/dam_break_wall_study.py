@@ -2,15 +2,16 @@
 """The dam break on a wall against Buchner's (2002) experiment, at several resolutions.
 
 usage: scripts/dam_break_wall_study.py [--flume build/flume] [--scene cases/dam_break/zhou_impact.yaml]
+                                       [--set KEY.PATH=VALUE ...]
                                        [--runs runs/dam_break_wall] [--d0-mm 15 10 6 4] [--threads 2]
                                        [--analyse-only] [--png docs/img/dam_break_wall_pressure.png]
                                        [--json docs/dam_break_wall_results.json]
 
-For each d0: runs `flume run SCENE --set d0_m=D0` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
+For each d0: runs `flume run SCENE [--set ...] --set d0_m=D0` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
 that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
 monitor trip say, runs again from the start). Then reads the probes p1 (z = 0.16 m) and p2
-(z = 0.584 m) of every run, the mean of P1's sensor face p1_face_* (z = 0.151-0.160 m; the scene's
-p2_face_* are not read), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
+(z = 0.584 m) of every run, the means of the sensor faces p1_face_* (z = 0.151-0.160 m) and
+p2_face_* (0.575-0.584 m), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
 experiment (tests/data/dambreak_wall_pressure_buchner2002_P1.csv, _P2.csv), in t* = t sqrt(g/H) and
 p* = p/(rho0 g H). The face is the sensor read as the TrixiParticles.jl validation of this case
 reads it: 9 mm high with its top at the experiment's stated height (Greco's remark that the stated
@@ -20,6 +21,8 @@ Both readings of P1 are scored:
   peak      the largest smoothed p1* on t* < 3.2 (the first peak; the experiment's is 0.687)
   plateau   the mean p1* over 3.2 <= t* <= 5.2 (the experiment's mean of its samples there)
   max       the largest smoothed p1* over the whole run, against twice the experiment's largest
+P2, wetted only by the run-up jet and its fall (the experiment: t* = 4.6-6.3), is scored by when its
+smoothed p2* first reaches 0.1, its largest value and when (p2_metrics).
 The SPH series is smoothed by a centred moving average over 0.05 in t* (about 12 ms: a pressure
 transducer's face averages over a few millimetres and a few milliseconds; the acoustic ringing of
 weakly compressible SPH is faster). The targets of the wall-boundary work: impact within 0.15,
@@ -89,6 +92,16 @@ def metrics(t, p, smoothed):
     }
 
 
+def p2_metrics(t, smoothed):
+    """P2 (z = 0.584 m) is wetted only by the run-up jet and its fall (the experiment: from t* = 4.6
+    to 6.3): when it first reaches p* = 0.1, and its largest value and when."""
+    if not smoothed:
+        return {"arrival_t_star": None, "peak_p_star": None, "peak_t_star": None}
+    i = max(range(len(smoothed)), key=lambda k: smoothed[k])
+    return {"arrival_t_star": first_crossing(t, smoothed, IMPACT_P_STAR), "peak_p_star": smoothed[i],
+            "peak_t_star": t[i]}
+
+
 def run_status(run_dir):
     try:
         with open(os.path.join(run_dir, "manifest.json")) as f:
@@ -108,7 +121,9 @@ def run(args, d0_mm):
     if resumable:
         cmd = [args.flume, "run", "--resume", run_dir]
     else:
-        cmd = [args.flume, "run", args.scene, "--set", f"d0_m={d0_mm / 1000.0!r}", "--out", run_dir, "--overwrite"]
+        settings = [arg for kv in args.set for arg in ("--set", kv)]
+        cmd = [args.flume, "run", args.scene, *settings, "--set", f"d0_m={d0_mm / 1000.0!r}", "--out", run_dir,
+               "--overwrite"]
     cmd += ["--threads", str(args.threads), "--quiet"]
     print(" ".join(cmd), flush=True)
     rc = subprocess.call(cmd)
@@ -157,6 +172,8 @@ def main():
     ap.add_argument("--flume", default=os.path.join(HERE, "..", "build", "flume"))
     ap.add_argument("--scene", default=os.path.join(HERE, "..", "cases", "dam_break", "zhou_impact.yaml"))
     ap.add_argument("--runs", default="runs/dam_break_wall")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                    help="passed to flume run --set (repeatable), e.g. 'physics.walls={name: mdbc_walls}'")
     ap.add_argument("--d0-mm", type=float, nargs="+", default=[15, 10, 6, 4])
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--analyse-only", action="store_true")
@@ -168,7 +185,8 @@ def main():
     t2, p2 = experiment("P2")
     ref = metrics(t1, p1, p1)
     ref["max_p_star"] = max(p1)
-    results = {"experiment_P1": ref, "readings": {}}
+    ref2 = p2_metrics(t2, p2)
+    results = {"experiment_P1": ref, "experiment_P2": ref2, "readings": {}, "readings_P2": {}}
     fig, axes = plt.subplots(2, 2, figsize=(13, 8))
     series_axes = (axes[0][0], axes[0][1], axes[1][0])
     for ax, (tr, pr) in zip(series_axes, ((t1, p1), (t1, p1), (t2, p2))):
@@ -183,6 +201,15 @@ def main():
             continue
         cols = read_csv(os.path.join(run_dir, "probes.csv"))
         label = f"d0 = {d0_mm:g} mm (H/d0 = {H_M / (d0_mm / 1000):.0f})"
+        for probe in ("p2", "p2_face"):
+            t, p = probe_series(cols, probe)
+            if t:
+                m = p2_metrics(t, moving_average(t, p, SMOOTH_T_STAR))
+                m["arrival_error"] = (None if m["arrival_t_star"] is None
+                                      else m["arrival_t_star"] - ref2["arrival_t_star"])
+                m["peak_error"] = m["peak_p_star"] / ref2["peak_p_star"] - 1.0
+                m["peak_time_error"] = m["peak_t_star"] - ref2["peak_t_star"]
+                results["readings_P2"].setdefault(probe, {})[f"{d0_mm:g}"] = m
         for ax, probe in zip(series_axes, ("p1", "p1_face", "p2")):
             t, p = probe_series(cols, probe)
             if not t:
@@ -238,6 +265,16 @@ def main():
         name = "point z = 0.16 m" if reading == "p1" else "face 0.151-0.160 m"
         print(f"| {name} | {d0} | {m['status']} | {m['end_t_star']:.2f} | {imp} | {m['first_peak_p_star']:.3f} "
               f"({100 * m['first_peak_error']:+.1f} %) | {pla} | {m['max_over_twice_experiment']:.2f} |")
+    print(f"experiment P2: p* = 0.1 at t* {ref2['arrival_t_star']:.3f}, largest {ref2['peak_p_star']:.3f} "
+          f"at t* {ref2['peak_t_star']:.3f}")
+    print("| P2 reading | d0 [mm] | p* = 0.1 at t* (error) | largest (error) | at t* (error) |")
+    print("|---|---|---|---|---|")
+    for reading, runs in results["readings_P2"].items():
+      for d0, m in runs.items():
+        arr = "never" if m["arrival_t_star"] is None else f"{m['arrival_t_star']:.3f} ({m['arrival_error']:+.3f})"
+        name = "point z = 0.584 m" if reading == "p2" else "face 0.575-0.584 m"
+        print(f"| {name} | {d0} | {arr} | {m['peak_p_star']:.3f} ({100 * m['peak_error']:+.1f} %) | "
+              f"{m['peak_t_star']:.2f} ({m['peak_time_error']:+.2f}) |")
 
 
 if __name__ == "__main__":
