@@ -42,6 +42,8 @@ struct AbsorptionConfig {
   double mean_level_period_s = 0.0;
   // Its low-pass time constant [s]; NaN (default) = mean_level_period_s / 2; bounds > 0.
   double mean_level_time_constant_s = std::numeric_limits<double>::quiet_NaN();
+
+  bool operator==(const AbsorptionConfig&) const = default;
 };
 
 // A gain and a first-order Pade delay appended to a filter: G -> gain G (1 - s T/2)/(1 + s T/2), an

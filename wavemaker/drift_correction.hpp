@@ -43,6 +43,8 @@ struct DriftConfig {
   // pi_position_loop, leaky_integrator: design period T_f [s] of the fold (above); 0 (default) = off.
   // Bounds >= 0; must be shorter than the loop's own period (arg H(i omega_f) < 90 degrees).
   double fold_period_s = 0.0;
+
+  bool operator==(const DriftConfig&) const = default;
 };
 
 // Raised-cosine return in progress (part of the controller state).

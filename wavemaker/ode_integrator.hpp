@@ -39,6 +39,8 @@ struct OdeSolverConfig {
   // the method's default (CVODE 1e-4, ARKODE 0.3; see ode_integrator.cpp); 0: the solver's own
   // estimate (costs right-hand-side evaluations); bounds <= 1.
   double initial_step_fraction = -1.0;
+
+  bool operator==(const OdeSolverConfig&) const = default;
 };
 
 // Work of the last advance() (deterministic proxies of its cost; for benchmarks and tests).

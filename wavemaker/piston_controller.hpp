@@ -47,6 +47,8 @@ struct ControllerLimits {
   double max_displacement_m = std::numeric_limits<double>::infinity();
   // Largest |dU/dt| [m/s^2], estimated per communication step. Default +inf; bounds > 0.
   double max_acceleration_m_per_s2 = std::numeric_limits<double>::infinity();
+
+  bool operator==(const ControllerLimits&) const = default;
 };
 
 struct PistonControllerConfig {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,49 @@ TEST(SceneLoad, SchemaDefaultsAreTheFluidSetupDefaults) {
   EXPECT_TRUE(s.physics.xsph == want.xsph);
   EXPECT_TRUE(s.physics.monitors == want.monitors);
   EXPECT_TRUE(s.physics == want);   // and the keys of the physics section itself
+}
+
+// The same for the controller (wavemaker/piston_controller.hpp and its parts): a controller section
+// that gives only the required keys gets the structs' defaults. The NaN defaults (required keys, or
+// "derived from another key") are compared as NaN on both sides.
+TEST(SceneLoad, SchemaControllerDefaultsAreThePistonControllerConfigDefaults) {
+  std::ifstream in(std::string(COFLUME_SOURCE_DIR) + "/tests/coupling/scenes/tiny_paddle_flume.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto from = text.find("controller:"), to = text.find("probes:");
+  ASSERT_NE(from, std::string::npos);
+  text.replace(from, to - from,
+               "controller:\n  gauge_distance_m: 0.05\n"
+               "  generation: {signal: regular, period_s: 0.8, height_m: 0.03}\n");
+  const Scene s = load_scene_text(text, "tiny_paddle_flume.yaml");
+  ASSERT_TRUE(s.controller);
+  wavemaker::PistonControllerConfig got = *s.controller, want;
+  EXPECT_DOUBLE_EQ(got.depth_m, 0.2);   // derived: the scene's still-water depth
+  EXPECT_TRUE(std::isnan(want.depth_m));
+  const auto nan_as_zero = [](wavemaker::PistonControllerConfig& c) {
+    for (double* v : {&c.absorption.mean_level_time_constant_s, &c.drift.corner_frequency_rad_per_s,
+                      &c.generation.significant_height_m, &c.generation.peak_period_s,
+                      &c.generation.min_frequency_hz, &c.generation.max_frequency_hz})
+      if (std::isnan(*v)) *v = 0.0;
+  };
+  nan_as_zero(got);
+  nan_as_zero(want);
+  EXPECT_DOUBLE_EQ(got.gravity_m_per_s2, want.gravity_m_per_s2);
+  EXPECT_TRUE(got.absorption == want.absorption);
+  EXPECT_TRUE(got.drift == want.drift);
+  EXPECT_TRUE(got.limits == want.limits);
+  EXPECT_TRUE(got.solver == want.solver);
+  const wavemaker::GenerationConfig& g = got.generation;
+  const wavemaker::GenerationConfig& w = want.generation;
+  EXPECT_EQ(g.phase_rad, w.phase_rad);
+  EXPECT_EQ(g.ramp_duration_s, w.ramp_duration_s);
+  EXPECT_EQ(g.significant_height_m, w.significant_height_m);
+  EXPECT_EQ(g.peak_period_s, w.peak_period_s);
+  EXPECT_EQ(g.peak_enhancement, w.peak_enhancement);
+  EXPECT_EQ(g.min_frequency_hz, w.min_frequency_hz);
+  EXPECT_EQ(g.max_frequency_hz, w.max_frequency_hz);
+  EXPECT_EQ(g.component_count, w.component_count);
+  EXPECT_EQ(g.seed, w.seed);
+  EXPECT_EQ(g.file_path, w.file_path);
 }
 
 TEST(SceneLoad, EveryCaseSceneLoads) {
