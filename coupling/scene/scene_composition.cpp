@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <vector>
 #include <array>
 #include <filesystem>
 
@@ -31,6 +32,10 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 // `communication_step` and the scene's own `fluid` choose a mode, not an option whose keys are its
 // own, and a variant changing one of them keeps the rest of its section.
 constexpr std::array<const char*, 5> kOptionKeys{"name", "kind", "signal", "method", "filter"};
+
+bool is_option_key(const std::string& key) {
+  return std::find(kOptionKeys.begin(), kOptionKeys.end(), key) != kOptionKeys.end();
+}
 
 // A section that chooses another option than the base's section replaces it whole: the base's other
 // keys belong to its option (delta of delta_sph, period_s of a regular signal).
@@ -161,6 +166,14 @@ YAML::Node compose_scene(const std::string& text, const std::string& file,
       const std::string part = s.key_path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
       path = join_path(path, part);
       if (dot == std::string::npos) {
+        // Another option for the section: the section is that option alone, as a file's section
+        // choosing another option replaces its base's (the old option's keys are not the new one's).
+        const YAML::Node old = at[part];
+        if (is_option_key(part) && old.IsScalar() && value.IsScalar() && old.Scalar() != value.Scalar()) {
+          std::vector<YAML::Node> keys;
+          for (const auto& entry : at) keys.push_back(entry.first);
+          for (const YAML::Node& k : keys) at.remove(k);
+        }
         at[part] = value;
         break;
       }

@@ -9,7 +9,9 @@
 //                           base (at most 8 deep, no cycle);
 //   --set KEY.PATH=VALUE    (flume run / check, repeatable, in order) sets one key after the files,
 //                           VALUE read as YAML (a number, a name, [a, b], {k: v}); the path names
-//                           map keys only, and missing maps on the way are created.
+//                           map keys only, and missing maps on the way are created. Setting a
+//                           section's option key to another option (physics.walls.name=mdbc_walls)
+//                           leaves the section that option alone, as a file's section would.
 // Every key keeps the file (or the --set) that wrote it, so that an error in the composed scene
 // names the file and line where the offending value was written (SceneSources::file_of).
 

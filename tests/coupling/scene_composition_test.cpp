@@ -103,6 +103,20 @@ TEST_F(SceneComposition, SetValuesApplyInOrderOverTheFilesAndCreateMissingMaps) 
   EXPECT_DOUBLE_EQ(s.d0_m, 0.025);
 }
 
+// --set of a section's option key to another option drops the old option's keys, as a variant file
+// choosing another option does; set to the same option, the section's other keys stay.
+TEST_F(SceneComposition, SetChoosingAnotherOptionReplacesTheSection) {
+  const std::string variant = write("variant.yaml", "base: bases/base.yaml\n");
+  // alpha belongs to artificial_viscosity: kept, laminar_viscosity would refuse it.
+  const Scene s = load_scene(variant, {parse_setting("physics.viscosity.name=laminar_viscosity"),
+                                       parse_setting("physics.viscosity.nu_m2_s=2e-6")});
+  EXPECT_EQ(s.physics.viscosity.name, "laminar_viscosity");
+  EXPECT_DOUBLE_EQ(s.physics.viscosity.nu_m2_s, 2e-6);
+  EXPECT_EQ(s.physics.kernel.name, "quadratic");   // the other sections as they were
+  const Scene same = load_scene(variant, {parse_setting("physics.viscosity.name=artificial_viscosity")});
+  EXPECT_DOUBLE_EQ(same.physics.viscosity.alpha, 0.02);   // the file's, not the default 0.01
+}
+
 TEST_F(SceneComposition, AnErrorNamesTheFileAndLineWhereTheValueWasWritten) {
   // In the file that names the base: its own line.
   const std::string top = write("top.yaml", "base: bases/base.yaml\nphysics:\n  kernel:\n    h_coef: -1\n");
