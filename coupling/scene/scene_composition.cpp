@@ -33,10 +33,6 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 // own, and a variant changing one of them keeps the rest of its section.
 constexpr std::array<const char*, 5> kOptionKeys{"name", "kind", "signal", "method", "filter"};
 
-bool is_option_key(const std::string& key) {
-  return std::find(kOptionKeys.begin(), kOptionKeys.end(), key) != kOptionKeys.end();
-}
-
 // A section that chooses another option than the base's section replaces it whole: the base's other
 // keys belong to its option (delta of delta_sph, period_s of a regular signal).
 bool chooses_another_option(const YAML::Node& base, const YAML::Node& over) {
@@ -166,10 +162,12 @@ YAML::Node compose_scene(const std::string& text, const std::string& file,
       const std::string part = s.key_path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
       path = join_path(path, part);
       if (dot == std::string::npos) {
-        // Another option for the section: the section is that option alone, as a file's section
-        // choosing another option replaces its base's (the old option's keys are not the new one's).
-        const YAML::Node old = at[part];
-        if (is_option_key(part) && old.IsScalar() && value.IsScalar() && old.Scalar() != value.Scalar()) {
+        // Another option for a section: the section is that option alone, by the rule that replaces
+        // a base's section (the old option's keys are not the new one's). Not at the top level,
+        // whose `name` is the scene's.
+        YAML::Node chosen(YAML::NodeType::Map);
+        chosen[part] = value;
+        if (from > 0 && chooses_another_option(at, chosen)) {
           std::vector<YAML::Node> keys;
           for (const auto& entry : at) keys.push_back(entry.first);
           for (const YAML::Node& k : keys) at.remove(k);

@@ -115,6 +115,10 @@ TEST_F(SceneComposition, SetChoosingAnotherOptionReplacesTheSection) {
   EXPECT_EQ(s.physics.kernel.name, "quadratic");   // the other sections as they were
   const Scene same = load_scene(variant, {parse_setting("physics.viscosity.name=artificial_viscosity")});
   EXPECT_DOUBLE_EQ(same.physics.viscosity.alpha, 0.02);   // the file's, not the default 0.01
+  // The top level's `name` is the scene's, not an option: the rest of the scene stays.
+  const Scene renamed = load_scene(variant, {parse_setting("name=renamed")});
+  EXPECT_EQ(renamed.name, "renamed");
+  EXPECT_DOUBLE_EQ(renamed.d0_m, 0.02);
 }
 
 TEST_F(SceneComposition, AnErrorNamesTheFileAndLineWhereTheValueWasWritten) {
