@@ -7,8 +7,8 @@ usage: scripts/dam_break_wall_study.py [--flume build/flume] [--scene cases/dam_
                                        [--analyse-only] [--png docs/img/dam_break_wall_pressure.png]
                                        [--json docs/dam_break_wall_results.json]
 
-For each d0: runs `flume run SCENE [--set ...] --set d0_m=D0` into RUNS/d0_<mm>mm (skipped when that run's manifest says it completed; a run
-that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
+For each d0: runs `flume run SCENE [--set ...] --set d0_m=D0` into RUNS/d0_<mm>mm (skipped when
+that run's manifest says it completed; a run that was stopped or interrupted continues from its checkpoint with --resume; a failed one, a
 monitor trip say, runs again from the start). Then reads the probes p1 (z = 0.16 m) and p2
 (z = 0.584 m) of every run, the means of the sensor faces p1_face_* (z = 0.151-0.160 m) and
 p2_face_* (0.575-0.584 m), and the wall profile wall_z* (z = 0.02-0.40 m), and compares them with the
@@ -43,7 +43,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import read_csv, resolved_scene  # noqa: E402
+from flume_series import read_csv, resolved_scene, set_arguments  # noqa: E402
 
 H_M = 0.6
 G_M_S2 = 9.81
@@ -51,6 +51,7 @@ RHO0 = 1000.0
 SMOOTH_T_STAR = 0.05
 IMPACT_P_STAR = 0.1
 PLATEAU = (3.2, 5.2)
+PLOTTED = ("p1", "p1_face", "p2")   # the probes of the three series panels, in their order
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "tests", "data")
 
@@ -102,6 +103,14 @@ def p2_metrics(t, smoothed):
             "peak_t_star": t[i]}
 
 
+def print_table(header, rows):
+    """A markdown table (the docs' form)."""
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for row in rows:
+        print("| " + " | ".join(str(c) for c in row) + " |")
+
+
 def run_status(run_dir):
     try:
         with open(os.path.join(run_dir, "manifest.json")) as f:
@@ -121,8 +130,7 @@ def run(args, d0_mm):
     if resumable:
         cmd = [args.flume, "run", "--resume", run_dir]
     else:
-        settings = [arg for kv in args.set for arg in ("--set", kv)]
-        cmd = [args.flume, "run", args.scene, *settings, "--set", f"d0_m={d0_mm / 1000.0!r}", "--out", run_dir,
+        cmd = [args.flume, "run", args.scene, *set_arguments(args.set), "--set", f"d0_m={d0_mm / 1000.0!r}", "--out", run_dir,
                "--overwrite"]
     cmd += ["--threads", str(args.threads), "--quiet"]
     print(" ".join(cmd), flush=True)
@@ -201,22 +209,20 @@ def main():
             continue
         cols = read_csv(os.path.join(run_dir, "probes.csv"))
         label = f"d0 = {d0_mm:g} mm (H/d0 = {H_M / (d0_mm / 1000):.0f})"
-        for probe in ("p2", "p2_face"):
+        for probe in ("p1", "p1_face", "p2", "p2_face"):
             t, p = probe_series(cols, probe)
-            if t:
-                m = p2_metrics(t, moving_average(t, p, SMOOTH_T_STAR))
+            if not t:
+                continue
+            s = moving_average(t, p, SMOOTH_T_STAR)
+            if probe in PLOTTED:
+                series_axes[PLOTTED.index(probe)].plot(t, s, lw=1, label=label)
+            if probe.startswith("p2"):
+                m = p2_metrics(t, s)
                 m["arrival_error"] = (None if m["arrival_t_star"] is None
                                       else m["arrival_t_star"] - ref2["arrival_t_star"])
                 m["peak_error"] = m["peak_p_star"] / ref2["peak_p_star"] - 1.0
                 m["peak_time_error"] = m["peak_t_star"] - ref2["peak_t_star"]
                 results["readings_P2"].setdefault(probe, {})[f"{d0_mm:g}"] = m
-        for ax, probe in zip(series_axes, ("p1", "p1_face", "p2")):
-            t, p = probe_series(cols, probe)
-            if not t:
-                continue
-            s = moving_average(t, p, SMOOTH_T_STAR)
-            ax.plot(t, s, lw=1, label=label)
-            if probe == "p2":
                 continue
             m = metrics(t, p, s)
             m["status"] = run_status(run_dir)
@@ -232,7 +238,7 @@ def main():
             axes[1][1].plot([p for _, p in profile], [z for z, _ in profile], "-o", ms=3, lw=1, label=label)
             results.setdefault("plateau_profile", {})[f"{d0_mm:g}"] = [{"z_m": z, "p_star": p} for z, p in profile]
     titles = ("P1: point on the wall at z = 0.16 m", "P1: sensor face 0.151-0.160 m, averaged",
-              "P2: point at z = 0.584 m")
+              "P2: point at z = 0.584 m")   # PLOTTED
     for ax, title in zip(series_axes, titles):
         ax.set_ylabel("p / (rho g H)")
         ax.set_xlabel("t sqrt(g/H)")
@@ -256,26 +262,27 @@ def main():
     os.replace(args.json + ".tmp", args.json)
     print(f"experiment P1: impact {ref['impact_t_star']:.3f}, first peak {ref['first_peak_p_star']:.3f}, "
           f"plateau {ref['plateau_p_star']:.3f}, largest {ref['max_p_star']:.3f}")
-    print("| P1 reading | d0 [mm] | status | end t* | impact t* (error) | first peak (error) | plateau (error) | max / (2 x exp. max) |")
-    print("|---|---|---|---|---|---|---|---|")
+    p1_rows = []
     for reading, runs in results["readings"].items():
-      for d0, m in runs.items():
-        imp = "none" if m["impact_t_star"] is None else f"{m['impact_t_star']:.3f} ({m['impact_error']:+.3f})"
-        pla = "-" if m["plateau_p_star"] is None else f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)"
-        name = "point z = 0.16 m" if reading == "p1" else "face 0.151-0.160 m"
-        print(f"| {name} | {d0} | {m['status']} | {m['end_t_star']:.2f} | {imp} | {m['first_peak_p_star']:.3f} "
-              f"({100 * m['first_peak_error']:+.1f} %) | {pla} | {m['max_over_twice_experiment']:.2f} |")
+        for d0, m in runs.items():
+            imp = "none" if m["impact_t_star"] is None else f"{m['impact_t_star']:.3f} ({m['impact_error']:+.3f})"
+            pla = "-" if m["plateau_p_star"] is None else f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)"
+            p1_rows.append(["point z = 0.16 m" if reading == "p1" else "face 0.151-0.160 m", d0, m["status"],
+                            f"{m['end_t_star']:.2f}", imp,
+                            f"{m['first_peak_p_star']:.3f} ({100 * m['first_peak_error']:+.1f} %)", pla,
+                            f"{m['max_over_twice_experiment']:.2f}"])
+    print_table(["P1 reading", "d0 [mm]", "status", "end t*", "impact t* (error)", "first peak (error)",
+                 "plateau (error)", "max / (2 x exp. max)"], p1_rows)
     print(f"experiment P2: p* = 0.1 at t* {ref2['arrival_t_star']:.3f}, largest {ref2['peak_p_star']:.3f} "
           f"at t* {ref2['peak_t_star']:.3f}")
-    print("| P2 reading | d0 [mm] | p* = 0.1 at t* (error) | largest (error) | at t* (error) |")
-    print("|---|---|---|---|---|")
+    p2_rows = []
     for reading, runs in results["readings_P2"].items():
-      for d0, m in runs.items():
-        arr = "never" if m["arrival_t_star"] is None else f"{m['arrival_t_star']:.3f} ({m['arrival_error']:+.3f})"
-        name = "point z = 0.584 m" if reading == "p2" else "face 0.575-0.584 m"
-        print(f"| {name} | {d0} | {arr} | {m['peak_p_star']:.3f} ({100 * m['peak_error']:+.1f} %) | "
-              f"{m['peak_t_star']:.2f} ({m['peak_time_error']:+.2f}) |")
-
+        for d0, m in runs.items():
+            arr = "never" if m["arrival_t_star"] is None else f"{m['arrival_t_star']:.3f} ({m['arrival_error']:+.3f})"
+            p2_rows.append(["point z = 0.584 m" if reading == "p2" else "face 0.575-0.584 m", d0, arr,
+                            f"{m['peak_p_star']:.3f} ({100 * m['peak_error']:+.1f} %)",
+                            f"{m['peak_t_star']:.2f} ({m['peak_time_error']:+.2f})"])
+    print_table(["P2 reading", "d0 [mm]", "p* = 0.1 at t* (error)", "largest (error)", "at t* (error)"], p2_rows)
 
 if __name__ == "__main__":
     main()

@@ -4,7 +4,8 @@ read_csv(path): {column name: numpy array}, rows of the wrong length dropped (a 
 leave a short last line). resolved_scene(scene_path, flume=None): the scene as flume loads it, every
 default filled in (`flume check SCENE --resolved --json`). linear_theory(period_s, depth_m, height_m,
 flume=None): `flume theory` of a regular wave (k, L, kh, c, c_g, the piston's H/S, Stokes' second
-harmonic; docs/theory.md). flume defaults to build/flume of this repository.
+harmonic; docs/theory.md). set_arguments(settings): flume's `--set KEY=VALUE ...` arguments for a
+list of KEY=VALUE settings. flume defaults to build/flume of this repository.
 """
 import csv
 import functools
@@ -36,6 +37,11 @@ def linear_theory(period_s, depth_m, height_m, flume=None):
                           "--depth-m", repr(float(depth_m)), "--height-m", repr(float(height_m))],
                          check=True, capture_output=True, text=True)
     return json.loads(out.stdout)
+
+
+def set_arguments(settings):
+    """["--set", s1, "--set", s2, ...] for flume run / check."""
+    return [arg for kv in settings for arg in ("--set", kv)]
 
 
 def read_csv(path):

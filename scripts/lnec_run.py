@@ -20,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import lnec_analyse  # noqa: E402
 import lnec_scene  # noqa: E402
+from flume_series import set_arguments  # noqa: E402
 
 
 def main():
@@ -46,8 +47,7 @@ def main():
     man = os.path.join(run, "manifest.json")
     done = os.path.exists(man) and json.load(open(man)).get("status") == "completed"
     if not done:
-        settings = [arg for kv in a.set for arg in ("--set", kv)]
-        rc = subprocess.call([a.flume, "run", scene, *settings, "--out", run, "--overwrite", "--threads", str(a.threads)])
+        rc = subprocess.call([a.flume, "run", scene, *set_arguments(a.set), "--out", run, "--overwrite", "--threads", str(a.threads)])
         if rc != 0:
             sys.exit(f"lnec_run: flume run failed (exit {rc}); see {man}")
     sys.argv = ["lnec_analyse.py", run]

@@ -37,6 +37,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from flume_series import set_arguments  # noqa: E402
 
 RHO0_KG_M3 = 1000.0   # the scenes' reference density (equation_of_state default)
 
@@ -177,9 +178,7 @@ def main():
         if not a.plot_only:
             os.makedirs(a.out_root, exist_ok=True)
             cmd = [a.flume, "run", scene, "--out", run_dir, "--overwrite", "--quiet",
-                   "--threads", str(a.threads)]
-            for setting in d0_setting + a.settings:
-                cmd += ["--set", setting]
+                   "--threads", str(a.threads), *set_arguments(d0_setting + a.settings)]
             t0 = time.monotonic()
             proc = subprocess.run(cmd, capture_output=True, text=True)
             wall_s = time.monotonic() - t0
