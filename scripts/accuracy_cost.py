@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """What accuracy costs in the LNEC breakwater case: a resolution study and a physics-options sweep.
 
-Every point is one `flume run` process of the scene that scripts/lnec_scene.py writes for it, in
-STUDY/<point>/ (scene.yaml input, run/ the flume output, log.txt). A point's command is one shell line
+Every point is one `flume run` process, in STUDY/<point>/ (scene.yaml input, run/ the flume output,
+log.txt). Its scene is the LNEC scene that scripts/lnec_scene.py writes for its resolution with the
+physics of its base and option laid over it by flume's own composition (`base:` files): the bases and
+options are the table scripts/accuracy_study.yaml. A point's command is one shell line
 that does nothing when run/manifest.json says "completed", resumes the run from its checkpoint when it
 has one and did not fail (`flume run --resume`: the same result as an uninterrupted run), and
 otherwise clears run/ and starts again, so the study is resumable, a stopped point loses at most the
@@ -40,6 +42,7 @@ import sys
 import time
 
 import numpy as np
+import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
@@ -50,97 +53,45 @@ import lnec_scene  # noqa: E402
 RESOLUTIONS_FULL = [10, 15, 20, 30, 40]
 RESOLUTIONS_PARTIAL = [60]
 SEED_WALL_H = 204.0  # the study's run: 204 h on one i7 930 core
-HARDENED_WALLS = {"name": "repulsive_walls", "strength": "hardened"}
-SEED_KERNEL_CORRECTED = {"name": "quadratic", "h_coef": 0.92, "gradient_correction": True}
-# The physics that meets the still-water 2 % target (docs/physics.md): dynamic boundary particles,
-# the kernel gradient correction and delta-SPH with its hydrostatic correction.
-HYDROSTATIC_DELTA_SPH = {"name": "delta_sph", "delta": 0.1, "hydrostatic_correction": True}
-DYNAMIC_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
-                     "walls": {"name": "dynamic_boundary", "layers": 3},
-                     "density": HYDROSTATIC_DELTA_SPH}
-# The repulsive walls that meet it too: their pressure term with the same two corrections.
-# Its monitors are widened: the density band to 0.6-1.5 rho0 and up to 20 particles may leave the
-# domain. At H/d0 = 30 the first overtopping water, a film running down the crest's rear wall into
-# the tank, squeezed one particle to 1.251 rho0 at t = 5.83 s and stopped the run with the default
-# 1.25; resumed with 1.5, its splash in the tank threw 2 particles over the domain's top at 6.05 s
-# (docs/lnec_breakwater.md, "Choices and their reasons"; 20 particles are 0.6 % of the experiment's overtopping at
-# H/d0 = 30). The monitors only check, so a run that stays inside narrower bounds is the same run.
-REPULSIVE_CORRECTED = {"kernel": SEED_KERNEL_CORRECTED,
-                       "walls": {**HARDENED_WALLS, "pressure_term": True},
-                       "density": HYDROSTATIC_DELTA_SPH,
-                       "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6, "density_ratio_max": 1.5,
-                                    "max_lost_particles": 20}}
-OPTIONS = {
-    "opt_shepard_all": {"density": {"name": "shepard_filter", "every_n_steps": 30}},
-    "opt_shepard_near": {"density": {"name": "shepard_filter", "every_n_steps": 30,
-                                     "near_structures": ["breakwater"], "within_m": 0.15}},
-    "opt_delta_sph": {"density": {"name": "delta_sph", "delta": 0.1}},
-    "opt_wendland": {"kernel": {"name": "wendland_c2", "h_coef": 0.92}},
-    "opt_cubic": {"kernel": {"name": "cubic_spline", "h_coef": 0.92}},
-    "opt_artificial": {"viscosity": {"name": "artificial_viscosity", "alpha": 0.01}},
-    "opt_laminar": {"viscosity": {"name": "laminar_viscosity"}},
-    "opt_symplectic": {"time_integrator": {"name": "symplectic"}},
-    "opt_hardened_walls": {"walls": HARDENED_WALLS},
-    # Wider kernels: the wave-decay study's lever (docs/wave_decay.md: h_coef 1.3-1.6 halves the decay).
-    "opt_wendland_h16": {"kernel": {"name": "wendland_c2", "h_coef": 1.6}},
-    "opt_quadratic_h13": {"kernel": {"name": "quadratic", "h_coef": 1.3}},
-    "opt_wendland_h16_hardened": {"kernel": {"name": "wendland_c2", "h_coef": 1.6}, "walls": HARDENED_WALLS},
-    # Kernel gradient correction (docs/wave_decay.md: 3.4 times less decay with the seed's kernel).
-    "opt_kgc_hardened": {"kernel": SEED_KERNEL_CORRECTED, "walls": HARDENED_WALLS},
-    "opt_dynamic_corrected": DYNAMIC_CORRECTED,
-    "opt_repulsive_corrected": REPULSIVE_CORRECTED,
-    # The same with the density monitor's floor at 0.6 rho0: at H/d0 = 20 one particle of the first
-    # overtopping splash on the tank floor reached 0.797 rho0 at t = 5.83 s and stopped the run.
-    "opt_dynamic_corrected_rho06": {**DYNAMIC_CORRECTED,
-                                    "monitors": {**lnec_scene.SEED_MONITORS, "density_ratio_min": 0.6}},
-}
-SWEEP_OPTIONS = {
-    "opt_continuity": {"density": {"name": "continuity"}},
-    "opt_shepard_all": OPTIONS["opt_shepard_all"],
-    "opt_shepard_near": OPTIONS["opt_shepard_near"],
-    "opt_wendland": {"kernel": {"name": "wendland_c2"}},
-    "opt_cubic": {"kernel": {"name": "cubic_spline"}},
-    "opt_artificial": OPTIONS["opt_artificial"],
-    "opt_laminar": OPTIONS["opt_laminar"],
-    "opt_symplectic": OPTIONS["opt_symplectic"],
-    # Not physics but arithmetic: the pair sums in eight float lanes (physics.pair_arithmetic).
-    "opt_float_pairs": {"pair_arithmetic": "float"},
-}
+# The study's bases and options: scene fragments that flume composes over the LNEC scene.
+STUDY_TABLE = os.path.join(HERE, "accuracy_study.yaml")
 
 
-def merge_physics(base, option):
-    """The base physics with the option's sections laid over it. A section that names another model
-    (density, viscosity, time integrator, walls) replaces the base's, whose keys belong to its own
-    model; the kernel's keys (h_coef, gradient_correction) hold for every kernel, so a kernel section
-    is merged key by key: opt_wendland on a corrected base keeps the gradient correction."""
-    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
-    for k, v in option.items():
-        b = out.get(k)
-        if isinstance(v, dict) and isinstance(b, dict) and (k == "kernel" or v.get("name", b.get("name")) == b.get("name")):
-            out[k] = {**b, **v}
-        else:
-            out[k] = v
-    return out
+def load_table(path=STUDY_TABLE):
+    with open(path) as f:
+        table = yaml.safe_load(f)
+    for name, b in table["bases"].items():
+        if b.get("over") is not None and b["over"] not in table["bases"]:
+            raise SystemExit(f"{path}: bases.{name}.over: expected one of the bases ({', '.join(table['bases'])}), "
+                             f"got '{b['on']}'")
+    return table
 
 
-# `--base`: the physics of the resolution points. With a base other than the seed's, the options are
-# the issue's sweep (density filter, kernel, viscosity, time integrator), each changing one section of
-# the base (merge_physics), and the historic OPTIONS above (variations of the seed physics) are not listed.
-BASES = {"seed": {}, "repulsive_corrected": REPULSIVE_CORRECTED, "dynamic_corrected": DYNAMIC_CORRECTED,
-         # The cubic spline in place of the seed's quadratic kernel, i.e. opt_cubic on the
-         # repulsive_corrected base: the best option at H/d0 = 10 (session 7).
-         "repulsive_corrected_cubic": merge_physics(REPULSIVE_CORRECTED, SWEEP_OPTIONS["opt_cubic"]),
-         # The wall boundary of Adami et al. (2012, free slip) in place of the repulsive walls, with
-         # the same kernel, corrections and monitors (the wall-boundary issue's LNEC acceptance).
-         "adami_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "adami_walls"}},
-         # The modified dynamic boundary (mDBC, English et al. 2022, free slip) on the same layers.
-         "mdbc_corrected": {**REPULSIVE_CORRECTED, "walls": {"name": "mdbc_walls"}}}
+TABLE = load_table()
+BASES = TABLE["bases"]
+
+
+def base_chain(base_name):
+    """The bases from the lowest (laid over the seed scene) to base_name."""
+    chain = []
+    while base_name is not None:
+        if base_name in chain:
+            raise SystemExit(f"{STUDY_TABLE}: bases.{base_name}.over: a cycle of bases")
+        chain.insert(0, base_name)
+        base_name = BASES[base_name].get("over")
+    return chain
 
 
 def options_for(base_name):
-    if base_name == "seed":
-        return OPTIONS
-    return {n: merge_physics(BASES[base_name], o) for n, o in SWEEP_OPTIONS.items()}
+    """The options of a base: name -> the physics fragment laid over it."""
+    return TABLE["options"]["seed" if base_name == "seed" else "sweep"]
+
+
+def physics_layers(base_name, option=None):
+    """What a point lays over the seed scene, bottom first: its base's fragments and its option's. This
+    is the physics a point is known by (in point.json and the result store); flume composes it."""
+    layers = [BASES[b]["physics"] for b in base_chain(base_name) if BASES[b]["physics"]]
+    return layers + ([option] if option else [])
 
 
 PROGRESS_RE = re.compile(r"t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s .*steps (\d+) .* wall (\S+)")
@@ -148,13 +99,14 @@ PROGRESS_RE = re.compile(r"t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s .*steps (\d+) .* 
 
 def points(args):
     pts = []
-    base = BASES[args.base]
+    base = physics_layers(args.base)
     for r in RESOLUTIONS_FULL:
         pts.append({"name": f"res_H{r}", "h_over_d0": r, "kind": "resolution", "partial": False, "physics": base})
     for r in RESOLUTIONS_PARTIAL:
         pts.append({"name": f"res_H{r}", "h_over_d0": r, "kind": "resolution", "partial": True, "physics": base})
-    for name, phys in options_for(args.base).items():
-        pts.append({"name": name, "h_over_d0": args.options_h, "kind": "option", "partial": False, "physics": phys})
+    for name, option in options_for(args.base).items():
+        pts.append({"name": name, "h_over_d0": args.options_h, "kind": "option", "partial": False,
+                    "option": option, "physics": physics_layers(args.base, option)})
     for p in pts:
         p["base"] = args.base
         p["d0_m"] = lnec_scene.WAVE_HEIGHT_M / p["h_over_d0"]
@@ -174,6 +126,48 @@ def point_command(study, p, flume, threads):
             f"--threads {threads} > {log} 2>&1; fi; }}")
 
 
+def write_if_changed(path, text):
+    if not os.path.exists(path) or open(path).read() != text:
+        tmp = path + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+
+
+class _PlainDumper(yaml.SafeDumper):
+    """Writes a fragment the table shares with others (a YAML alias there) out in full."""
+    def ignore_aliases(self, data):
+        return True
+
+
+def fragment_text(base_file, fragment, about):
+    """A scene file that builds on base_file (a path relative to the file) with these keys over it."""
+    text = f"# {about} (scripts/accuracy_study.yaml; written by scripts/accuracy_cost.py plan)\n"
+    text += f"base: {base_file}\n"
+    if fragment:
+        text += yaml.dump(fragment, Dumper=_PlainDumper, default_flow_style=False, sort_keys=False)
+    return text
+
+
+def write_layers(study, base_name, h_over_d0, snapshot_interval):
+    """STUDY/layers/lnec_H<r>.yaml (the seed scene at H/d0 = r) and one file per base of the chain, each on
+    the one below; returns the path of the top one."""
+    layers = os.path.join(study, "layers")
+    os.makedirs(layers, exist_ok=True)
+    below = f"lnec_H{h_over_d0}.yaml"
+    write_if_changed(os.path.join(layers, below), lnec_scene.scene_text(
+        {"d0_m": lnec_scene.WAVE_HEIGHT_M / h_over_d0, "end_time_s": lnec_scene.END_TIME_S,
+         "snapshot_interval_s": snapshot_interval}))
+    for b in base_chain(base_name):
+        if not BASES[b]["physics"]:
+            continue
+        name = f"{b}_H{h_over_d0}.yaml"
+        write_if_changed(os.path.join(layers, name),
+                         fragment_text(below, {"physics": BASES[b]["physics"]}, f"base {b}: {BASES[b]['about']}"))
+        below = name
+    return os.path.join(layers, below)
+
+
 def plan(args):
     study = os.path.abspath(args.study)
     os.makedirs(study, exist_ok=True)
@@ -182,12 +176,12 @@ def plan(args):
     for p in points(args):
         d = os.path.join(study, p["name"])
         os.makedirs(d, exist_ok=True)
-        text = lnec_scene.scene_text({"d0_m": p["d0_m"], "end_time_s": p["end_time_s"], "physics": p["physics"],
-                                      "snapshot_interval_s": args.snapshot_interval})
-        path = os.path.join(d, "scene.yaml")
-        if not os.path.exists(path) or open(path).read() != text:
-            with open(path, "w") as f:
-                f.write(text)
+        top = write_layers(study, args.base, p["h_over_d0"], args.snapshot_interval)
+        keys = {"physics": p["option"]} if p.get("option") else {}
+        if p["end_time_s"] != lnec_scene.END_TIME_S:
+            keys["end_time_s"] = p["end_time_s"]
+        write_if_changed(os.path.join(d, "scene.yaml"),
+                         fragment_text(os.path.relpath(top, d), keys, f"point {p['name']} of base {args.base}"))
         with open(os.path.join(d, "point.json"), "w") as f:
             json.dump(p, f, indent=1)
         cmds.append((p["name"], point_command(study, p, flume, args.threads)))
@@ -199,7 +193,7 @@ def plan(args):
             f.write(n + "\n")
     with open(os.path.join(study, "slurm_array.sh"), "w") as f:
         f.write("#!/bin/bash\n")
-        f.write(f"# One array task per study point; line N of commands.txt is task N (points.txt names them).\n")
+        f.write("# One array task per study point; line N of commands.txt is task N (points.txt names them).\n")
         f.write("# Submit: sbatch slurm_array.sh   (then: scripts/accuracy_cost.py collect --study DIR)\n")
         f.write(f"#SBATCH --job-name=lnec_accuracy_cost\n#SBATCH --array=1-{len(cmds)}\n")
         f.write(f"#SBATCH --cpus-per-task={max(1, args.threads)}\n#SBATCH --time={args.slurm_time}\n")
@@ -672,9 +666,11 @@ def write_doc(path, results, finest, figs, study, store=None):
              f"{'/'.join(sorted({str(r['threads']) for r in results if r.get('threads')})) or '-'} thread(s); points "
              "that ran side by side share the machine's memory bandwidth, so wall times carry that noise.\n")
     base = results[0].get("base", "seed")
-    desc = json.dumps(BASES.get(base, {})) if base != "seed" else "the seed study's (lnec_scene.py defaults)"
-    L.append(f"**Physics** of the resolution points (`--base {base}`): {desc}; each option changes one section "
-             "of it (point.json in each point's folder holds the physics it ran).\n")
+    desc = BASES[base]["about"] if base in BASES else "?"
+    L.append(f"**Physics** of the resolution points (`--base {base}`): {desc} "
+             "(scripts/accuracy_study.yaml); each option changes one section of it "
+             "(`flume check STUDY/POINT/scene.yaml --resolved` prints a point's complete scene, and "
+             "STUDY/POINT/run/scene.yaml is the one it ran).\n")
     if base != "seed":
         L.append("The seed physics' own study (`--base seed`: the seed's repulsive walls without corrections, "
                  "which leak particles through the breakwater face at H/d0 = 10 and overtop 70-95 % too little) "

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Self-test of scripts/accuracy_cost.py's study plan: every point of every base writes a scene that
-`flume check` accepts, the options change only the section they name, and the merge keeps a kernel's
-gradient correction while a density model replaces the base's, the result store's merge rules, and a
+`flume check` accepts, the options (composed by flume from scripts/accuracy_study.yaml)
+change only the section they name, a kernel option keeps the gradient correction while a density model
+replaces the base's, the result store's merge rules, and a
 point's command skipping, resuming or restarting its run as its folder says (run: /usr/bin/python3
 scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
 import argparse
@@ -24,21 +25,50 @@ def check(cond, what):
         print("FAIL:", what)
 
 
-def merge_rules():
-    base = ac.REPULSIVE_CORRECTED
-    w = ac.merge_physics(base, {"kernel": {"name": "wendland_c2"}})
-    check(w["kernel"] == {"name": "wendland_c2", "h_coef": 0.92, "gradient_correction": True},
-          f"kernel merged key by key: {w['kernel']}")
-    s = ac.merge_physics(base, {"density": {"name": "shepard_filter", "every_n_steps": 30}})
-    check(s["density"] == {"name": "shepard_filter", "every_n_steps": 30},
-          f"another density model replaces the base's section: {s['density']}")
-    d = ac.merge_physics(base, {"density": {"delta": 0.05}})
-    check(d["density"] == {**ac.HYDROSTATIC_DELTA_SPH, "delta": 0.05}, f"same model merges: {d['density']}")
-    check(base["density"] == ac.HYDROSTATIC_DELTA_SPH and base["kernel"] == ac.SEED_KERNEL_CORRECTED,
-          "the base is not modified by a merge")
-    for name, phys in ac.options_for("repulsive_corrected").items():
-        changed = [k for k in set(phys) | set(base) if phys.get(k) != base.get(k)]
-        check(changed == list(ac.SWEEP_OPTIONS[name]), f"{name} changes only {list(ac.SWEEP_OPTIONS[name])}: {changed}")
+def resolved(flume, scene):
+    r = subprocess.run([flume, "check", "--resolved", "--json", scene], capture_output=True, text=True)
+    check(r.returncode == 0, f"flume check --resolved {scene}: exit {r.returncode}: {r.stderr.strip()[-300:]}")
+    return json.loads(r.stdout) if r.returncode == 0 else {}
+
+
+def composition_rules(flume):
+    """The table's fragments composed by flume: on every base but the seed, each option changes only the
+    physics sections it names from the base's resolution point at the same H/d0; a kernel option keeps
+    the corrected kernel's h_coef and gradient correction (it spells them), another density model
+    replaces the base's section (no delta-SPH key left), a base laid over another has both."""
+    with tempfile.TemporaryDirectory() as tmp:
+        args = argparse.Namespace(study=tmp, base="adami_corrected", options_h=10, partial_time=0.1,
+                                  snapshot_interval=0.5, flume=flume, threads=1, slurm_time="1:00:00")
+        ac.plan(args)
+        base = resolved(flume, os.path.join(tmp, "res_H10", "scene.yaml"))
+        if not base:
+            return
+        phys = base["physics"]
+        check(phys["walls"]["name"] == "adami_walls" and phys["kernel"]["gradient_correction"]
+              and phys["density"] == {"name": "delta_sph", "delta": 0.1, "hydrostatic_correction": True}
+              and phys["monitors"]["density_ratio_max"] == 1.5 and phys["monitors"]["max_particles_in_walls"] == 5,
+              f"adami_corrected is repulsive_corrected's physics with Adami walls over the seed's monitors: {phys}")
+        check(base["end_time_s"] == 12.0, "a full resolution point runs 12 s")
+        check(resolved(flume, os.path.join(tmp, "res_H60", "scene.yaml")).get("end_time_s") == 0.1,
+              "the partial point runs --partial-time")
+        for name, option in ac.options_for("adami_corrected").items():
+            got = resolved(flume, os.path.join(tmp, name, "scene.yaml"))
+            if not got:
+                continue
+            changed = sorted(k for k in set(got["physics"]) | set(phys) if got["physics"].get(k) != phys.get(k))
+            check(changed == sorted(option), f"{name} changes only {sorted(option)}: {changed}")
+            others = {k: v for k, v in got.items() if k != "physics"}
+            check(others == {k: v for k, v in base.items() if k != "physics"}, f"{name} changes nothing but physics")
+            if name == "opt_wendland":
+                check(got["physics"]["kernel"] == {"name": "wendland_c2", "h_coef": 0.92, "gradient_correction": True},
+                      f"opt_wendland keeps the corrected kernel's keys: {got['physics']['kernel']}")
+            if name == "opt_shepard_all":
+                check(got["physics"]["density"] == {"name": "shepard_filter", "every_n_steps": 30,
+                                                    "near_structures": [], "within_m": 0.0},
+                      f"another density model replaces the base's section: {got['physics']['density']}")
+    check(ac.physics_layers("adami_corrected") == [ac.BASES["repulsive_corrected"]["physics"],
+                                                   ac.BASES["adami_corrected"]["physics"]],
+          "a point is known by its base's fragments, bottom first")
 
 
 def store_rules():
@@ -50,7 +80,7 @@ def store_rules():
     args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1)
     pts = {p["name"]: p for p in ac.points(args)}
     done = {**pts["res_H10"], "status": "completed", "wall_time_s": 200.0, "height_error_vs_finest": float("nan")}
-    other = {**pts["res_H15"], "status": "completed", "physics": ac.BASES["dynamic_corrected"]}
+    other = {**pts["res_H15"], "status": "completed", "physics": ac.physics_layers("dynamic_corrected")}
     h20 = {**pts["res_H20"], "status": "completed", "wall_time_s": 1500.0}
     h30 = {**pts["res_H30"], "status": "completed", "wall_time_s": 5000.0}
     stored = [done, other, h20, h30]
@@ -92,7 +122,7 @@ def store_rules():
         h10_again = [r for r in again if r["name"] == "res_H10"][0]
         check(isinstance(h10_again["height_error_vs_finest"], float) and math.isnan(h10_again["height_error_vs_finest"]),
               "NaN comes back from the store as NaN")
-        check(any(r["name"] == "res_H15" and r["physics"] == ac.BASES["dynamic_corrected"] for r in again),
+        check(any(r["name"] == "res_H15" and r["physics"] == ac.physics_layers("dynamic_corrected") for r in again),
               "an untouched stored entry is kept as it was")
         check(not any("from_store" in r for r in again), "the store does not record the merge flag")
         check(os.listdir(tmp) == ["store.json"], f"no temporary file left: {os.listdir(tmp)}")
@@ -177,7 +207,7 @@ def planned_scenes_pass_check(flume):
                 p = json.load(open(os.path.join(study, name, "point.json")))
                 check(p["base"] == base, f"{base}/{name}: point.json records the base")
                 if p["kind"] == "resolution":
-                    check(p["physics"] == ac.BASES[base], f"{base}/{name}: resolution point runs the base physics")
+                    check(p["physics"] == ac.physics_layers(base), f"{base}/{name}: resolution point runs the base physics")
                 if p["h_over_d0"] > 20:
                     continue  # the finer lattices take seconds each to build; the physics is the same as at 10-20
                 r = subprocess.run([flume, "check", "--no-timing", os.path.join(study, name, "scene.yaml")],
@@ -189,7 +219,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("flume")
     a = ap.parse_args()
-    merge_rules()
+    composition_rules(os.path.abspath(a.flume))
     store_rules()
     point_command_states()
     planned_scenes_pass_check(os.path.abspath(a.flume))

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build into a fresh prefix and uses it as a user would, from a folder outside both the
 # source and the build tree: the default scene runs (a few steps), the controller design tool finds
-# its installed plot script and writes its PNG, and the installed FMU and cases are where the docs say.
+# its installed plot script and writes its PNG, the accuracy study plans its scenes from its installed
+# table, and the installed FMU and cases are where the docs say.
 #   tests/install_test.sh BUILD_DIR
 set -euo pipefail
 build="$1"
@@ -26,4 +27,8 @@ grep -q '"status": "stopped"' run/manifest.json
 "$prefix/bin/flume" controller --depth-m 0.325 --filter shallow_water_gain --drift none --skip-surrogate \
   --out design > controller.txt
 ls design/*.png > /dev/null
+# The installed study script reads its installed table and writes scenes the installed flume composes.
+/usr/bin/python3 "$prefix/share/coflume/scripts/accuracy_cost.py" plan --study study --base adami_corrected \
+  --flume "$prefix/bin/flume" > /dev/null
+"$prefix/bin/flume" check --resolved study/opt_wendland/scene.yaml | grep -q "name: adami_walls"
 echo "install test: flume, the FMU, the scripts and the cases work from $prefix"
