@@ -252,8 +252,9 @@ Section<sph::PhysicsConfig> physics_section() {
       .integer("threads", &PhysicsConfig::threads, 0, Bounds::closed(0, 1024),
                "OpenMP threads (0: all cores)")
       .selector("pair_arithmetic", &PhysicsConfig::pair_arithmetic, {"double", "float"}, std::string("double"),
-                "precision of the density and momentum pair sums: double, or float (eight float lanes, "
-                "faster; positions and r_ab stay double; docs/performance_sph.md)");
+                "precision of the density and momentum pair sums: double, or float (eight float lanes: "
+                "about 15 % faster than double on a CPU with AVX2 lanes, 20-30 % slower than the AVX-512 "
+                "double columns; positions and r_ab stay double; docs/performance_sph.md)");
 }
 
 Section<ProbeRequest> probe_section() {
