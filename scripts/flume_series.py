@@ -11,6 +11,7 @@ import csv
 import functools
 import json
 import os
+import shutil
 import subprocess
 
 import numpy as np
@@ -19,7 +20,9 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def default_flume():
-    return os.path.join(REPO, "build", "flume")
+    """The build tree's flume beside these scripts, or (installed scripts) the flume on PATH."""
+    built = os.path.join(REPO, "build", "flume")
+    return built if os.path.exists(built) else (shutil.which("flume") or built)
 
 
 def resolved_scene(scene_path, flume=None):

@@ -33,7 +33,7 @@ import numpy as np
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lnec_scene  # noqa: E402
-from flume_series import linear_theory  # noqa: E402
+from flume_series import linear_theory, resolved_scene  # noqa: E402
 
 PERIOD_S = lnec_scene.WAVE_PERIOD_S
 RATE_WINDOW_S = PERIOD_S / 20.0
@@ -288,19 +288,11 @@ def plot_snapshots(run_dir, events, label):
     fig.tight_layout(); fig.savefig(os.path.join(run_dir, "lnec_snapshots.png"), dpi=110); plt.close(fig)
 
 
-def analyse(run_dir, plots=True):
+def analyse(run_dir, plots=True, flume=None):
     series = read_probes(run_dir)
     with open(os.path.join(run_dir, "manifest.json")) as f:
         manifest = json.load(f)
-    try:
-        import yaml  # noqa: F401
-    except ImportError:
-        pass
-    # d0 from the scene copy (a plain key at the top level).
-    with open(os.path.join(run_dir, "scene.yaml")) as f:
-        for line in f:
-            if line.startswith("d0_m:"):
-                manifest["d0_m"] = float(line.split(":")[1])
+    manifest["d0_m"] = float(resolved_scene(os.path.join(run_dir, "scene.yaml"), flume)["d0_m"])
     t = series["t_s"]
     events = overtopping_events(t, series["tank_m3_per_m"]) if len(t) else []
     completed = manifest.get("status") == "completed"
@@ -345,8 +337,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--flume", help="the flume that reads the run's scene (default: the build tree's, else PATH's)")
     a = ap.parse_args()
-    r = analyse(a.run_dir, plots=not a.no_plots)
+    r = analyse(a.run_dir, plots=not a.no_plots, flume=a.flume)
     print(f"{r['run_dir']}: status {r['status']}, {r['particles']} particles, {r['steps']} steps, "
           f"t = {r['simulated_time_s']:.2f} s, wall {r['wall_time_s']} s")
     print("wave  end[s]  sim      exp      seed     err_exp  err_seed")
