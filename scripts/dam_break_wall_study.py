@@ -23,6 +23,10 @@ Both readings of P1 are scored:
   max       the largest smoothed p1* over the whole run, against twice the experiment's largest
 P2, wetted only by the run-up jet and its fall (the experiment: t* = 4.6-6.3), is scored by when its
 smoothed p2* first reaches 0.1, its largest value and when (p2_metrics).
+The same wall is also compared with an independent 2D computation of this case, De Courcy et al.
+(2024, incompressible delta-SPH, tests/data/dambreak_wall_pressure_decourcy2024_P*.csv): the means of
+the probe faces dc1_face_* ... dc4_face_* (their four sensor lines, dc4 at Buchner's P1 height) over
+the plateau window and its two halves, against theirs (window_mean: means of 0.05-wide bins in t*).
 The SPH series is smoothed by a centred moving average over 0.05 in t* (about 12 ms: a pressure
 transducer's face averages over a few millimetres and a few milliseconds; the acoustic ringing of
 weakly compressible SPH is faster). The targets of the wall-boundary work: impact within 0.15,
@@ -59,6 +63,31 @@ DATA = os.path.join(HERE, "..", "tests", "data")
 def experiment(name):
     d = read_csv(os.path.join(DATA, f"dambreak_wall_pressure_buchner2002_{name}.csv"))
     return list(d["t_star"]), list(d["p_star"])
+
+
+# The four sensor lines of De Courcy et al. (2024)'s 2D computation (tests/data/README.md): probe
+# faces dc1_face_* ... dc4_face_* of the scene, z range of each.
+REFERENCE_2D = {"dc1": (0.0018, 0.0102), "dc2": (0.0258, 0.0342), "dc3": (0.0558, 0.0642), "dc4": (0.1558, 0.1642)}
+BIN_T_STAR = 0.05
+
+
+def reference_2d(name):
+    """t* and p* of De Courcy et al.'s sensor dcN (their PN), as digitised (unevenly spaced)."""
+    d = read_csv(os.path.join(DATA, f"dambreak_wall_pressure_decourcy2024_P{name[2:]}.csv"))
+    return list(d["time"]), list(d[f"P{name[2:]}"])
+
+
+def window_mean(t, p, lo, hi):
+    """Mean of p over lo <= t <= hi as the mean of its 0.05-wide bins (the digitised samples are uneven;
+    for evenly sampled series it is the plain mean up to the bins' edges)."""
+    bins = []
+    a = lo
+    while a < hi - 1e-12:
+        inside = [v for ti, v in zip(t, p) if a <= ti < a + BIN_T_STAR]
+        if inside:
+            bins.append(sum(inside) / len(inside))
+        a += BIN_T_STAR
+    return sum(bins) / len(bins) if bins else None
 
 
 def moving_average(t, p, width):
@@ -194,14 +223,28 @@ def main():
     ref = metrics(t1, p1, p1)
     ref["max_p_star"] = max(p1)
     ref2 = p2_metrics(t2, p2)
-    results = {"experiment_P1": ref, "experiment_P2": ref2, "readings": {}, "readings_P2": {}}
-    fig, axes = plt.subplots(2, 2, figsize=(13, 8))
+    half = 0.5 * (PLATEAU[0] + PLATEAU[1])
+    ref2d = {}
+    for name in REFERENCE_2D:
+        tr, pr = reference_2d(name)
+        ref2d[name] = {"z_m": list(REFERENCE_2D[name]), "plateau_p_star": window_mean(tr, pr, *PLATEAU),
+                       "first_half_p_star": window_mean(tr, pr, PLATEAU[0], half),
+                       "second_half_p_star": window_mean(tr, pr, half, PLATEAU[1])}
+    results = {"experiment_P1": ref, "experiment_P2": ref2, "reference_2d": ref2d, "readings": {}, "readings_P2": {},
+               "readings_2d": {}}
+    fig, axes = plt.subplots(2, 3, figsize=(18, 8))
     series_axes = (axes[0][0], axes[0][1], axes[1][0])
+    ref_axes = {"dc4": axes[0][2], "dc1": axes[1][2]}
+    for name, ax in ref_axes.items():
+        tr, pr = reference_2d(name)
+        ax.plot(tr, pr, "ks", ms=2, label="De Courcy et al. (2024), 2D")
     for ax, (tr, pr) in zip(series_axes, ((t1, p1), (t1, p1), (t2, p2))):
         ax.plot(tr, pr, "ko", ms=3, label="Buchner (2002)")
     exp_p2_plateau = [v for ti, v in zip(t2, p2) if PLATEAU[0] <= ti <= PLATEAU[1]]
     axes[1][1].plot([ref["plateau_p_star"], sum(exp_p2_plateau) / len(exp_p2_plateau)], [0.16, 0.584], "ko",
                     ms=6, label="Buchner (2002), P1 and P2")
+    axes[1][1].plot([r["plateau_p_star"] for r in ref2d.values()], [sum(r["z_m"]) / 2 for r in ref2d.values()], "ks",
+                    ms=6, mfc="none", label="De Courcy et al. (2024), 2D")
     for d0_mm in args.d0_mm:
         run_dir = os.path.join(args.runs, f"d0_{d0_mm:g}mm") if args.analyse_only else run(args, d0_mm)
         if not os.path.exists(os.path.join(run_dir, "probes.csv")):
@@ -231,6 +274,16 @@ def main():
             m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / ref["plateau_p_star"] - 1.0
             m["max_over_twice_experiment"] = m["max_p_star"] / (2.0 * ref["max_p_star"])
             results["readings"].setdefault(probe, {})[f"{d0_mm:g}"] = m
+        for name, r in ref2d.items():
+            t, p = probe_series(cols, name + "_face")
+            if not t:
+                continue
+            if name in ref_axes:
+                ref_axes[name].plot(t, moving_average(t, p, SMOOTH_T_STAR), lw=1, label=label)
+            m = {"plateau_p_star": window_mean(t, p, *PLATEAU), "first_half_p_star": window_mean(t, p, PLATEAU[0], half),
+                 "second_half_p_star": window_mean(t, p, half, PLATEAU[1])}
+            m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / r["plateau_p_star"] - 1.0
+            results["readings_2d"].setdefault(name, {})[f"{d0_mm:g}"] = m
         scene = resolved_scene(os.path.join(run_dir, "scene.yaml"), args.flume)
         heights = {pr["name"]: pr["z_m"] for pr in scene["probes"] if pr["kind"] == "point_pressure"}
         profile = plateau_profile(cols, heights)
@@ -246,7 +299,15 @@ def main():
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    for ax in axes[0]:
+    for name, ax in ref_axes.items():
+        lo, hi = REFERENCE_2D[name]
+        ax.set_title(f"far wall, sensor line z = {lo}-{hi} m, against the 2D reference", fontsize=10)
+        ax.set_ylabel("p / (rho g H)")
+        ax.set_xlabel("t sqrt(g/H)")
+        ax.set_xlim(0, 8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    for ax in (*axes[0], axes[1][2]):
         ax.axvspan(*PLATEAU, color="0.9", zorder=0)
     ax = axes[1][1]
     ax.set_title(f"far wall, mean over {PLATEAU[0]} <= t sqrt(g/H) <= {PLATEAU[1]}", fontsize=10)
@@ -283,6 +344,18 @@ def main():
                             f"{m['peak_p_star']:.3f} ({100 * m['peak_error']:+.1f} %)",
                             f"{m['peak_t_star']:.2f} ({m['peak_time_error']:+.2f})"])
     print_table(["P2 reading", "d0 [mm]", "p* = 0.1 at t* (error)", "largest (error)", "at t* (error)"], p2_rows)
+    rows_2d = []
+    for name, r in ref2d.items():
+        lo, hi = REFERENCE_2D[name]
+        rows_2d.append([f"{lo}-{hi}", "De Courcy (2D)", f"{r['plateau_p_star']:.3f}",
+                        f"{r['first_half_p_star']:.3f} / {r['second_half_p_star']:.3f}"])
+        for d0, m in results["readings_2d"].get(name, {}).items():
+            if m["plateau_p_star"] is None:
+                continue
+            rows_2d.append([f"{lo}-{hi}", d0, f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)",
+                            f"{m['first_half_p_star']:.3f} / {m['second_half_p_star']:.3f}"])
+    print_table(["sensor line z [m]", "d0 [mm]", f"mean {PLATEAU[0]}-{PLATEAU[1]} (error)",
+                 f"mean {PLATEAU[0]}-{half:g} / {half:g}-{PLATEAU[1]}"], rows_2d)
 
 if __name__ == "__main__":
     main()

@@ -4,7 +4,9 @@
 # and 0.584 m. Probes: p1 and p2 at those points on the wall line; p1_face_*/p2_face_* over the 9 mm
 # below each (a sensor face with its top at the stated height, as the TrixiParticles.jl validation
 # reads them; scripts/dam_break_wall_study.py scores the point and the face's mean); wall_z* at six
-# more heights for the pressure profile along the wall.
+# more heights for the pressure profile along the wall; dc1_face_* ... dc4_face_* over the four
+# sensor lines of De Courcy et al. (2024)'s 2D computation of this case
+# (tests/data/dambreak_wall_pressure_decourcy2024_P*.csv), 8.4 mm each, dc4 at Buchner's P1.
 # Adami walls (free slip), Wendland C2 with h = 1.41 d0, artificial viscosity 0.02 and delta-SPH
 # 0.1 with c0 = 20 sqrt(gH), as in Marrone et al.; to t sqrt(g/H) = 8.
 name: dam_break_zhou_impact
@@ -50,6 +52,26 @@ probes:
   - {name: wall_z200, kind: point_pressure, x_m: 3.22, z_m: 0.2}
   - {name: wall_z300, kind: point_pressure, x_m: 3.22, z_m: 0.3}
   - {name: wall_z400, kind: point_pressure, x_m: 3.22, z_m: 0.4}
+  - {name: dc1_face_0, kind: point_pressure, x_m: 3.22, z_m: 0.0018}
+  - {name: dc1_face_1, kind: point_pressure, x_m: 3.22, z_m: 0.0039}
+  - {name: dc1_face_2, kind: point_pressure, x_m: 3.22, z_m: 0.006}
+  - {name: dc1_face_3, kind: point_pressure, x_m: 3.22, z_m: 0.0081}
+  - {name: dc1_face_4, kind: point_pressure, x_m: 3.22, z_m: 0.0102}
+  - {name: dc2_face_0, kind: point_pressure, x_m: 3.22, z_m: 0.0258}
+  - {name: dc2_face_1, kind: point_pressure, x_m: 3.22, z_m: 0.0279}
+  - {name: dc2_face_2, kind: point_pressure, x_m: 3.22, z_m: 0.03}
+  - {name: dc2_face_3, kind: point_pressure, x_m: 3.22, z_m: 0.0321}
+  - {name: dc2_face_4, kind: point_pressure, x_m: 3.22, z_m: 0.0342}
+  - {name: dc3_face_0, kind: point_pressure, x_m: 3.22, z_m: 0.0558}
+  - {name: dc3_face_1, kind: point_pressure, x_m: 3.22, z_m: 0.0579}
+  - {name: dc3_face_2, kind: point_pressure, x_m: 3.22, z_m: 0.06}
+  - {name: dc3_face_3, kind: point_pressure, x_m: 3.22, z_m: 0.0621}
+  - {name: dc3_face_4, kind: point_pressure, x_m: 3.22, z_m: 0.0642}
+  - {name: dc4_face_0, kind: point_pressure, x_m: 3.22, z_m: 0.1558}
+  - {name: dc4_face_1, kind: point_pressure, x_m: 3.22, z_m: 0.1579}
+  - {name: dc4_face_2, kind: point_pressure, x_m: 3.22, z_m: 0.16}
+  - {name: dc4_face_3, kind: point_pressure, x_m: 3.22, z_m: 0.1621}
+  - {name: dc4_face_4, kind: point_pressure, x_m: 3.22, z_m: 0.1642}
 output:
   probe_interval_s: 0.001
   snapshot_interval_s: 0.25
