@@ -83,7 +83,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy, python3-matplotlib, python3-h5py")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy, python3-matplotlib, python3-h5py, python3-yaml")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-scipy")  # scripts/fit_rational_absorption.py only
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "A 2D weakly compressible SPH fluid and a piston-wavemaker control model with active wave absorption, run as coupled co-simulation components.")
 include(CPack)

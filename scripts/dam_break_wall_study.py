@@ -104,6 +104,10 @@ def moving_average(t, p, width):
 
 
 def first_crossing(t, p, level):
+    """The first t at which p reaches level (linear between samples; the first sample's t when the
+    series, which starts when the probe is first wet, starts at or above it)."""
+    if p and p[0] >= level:
+        return t[0]
     for i in range(1, len(t)):
         if p[i - 1] < level <= p[i]:
             return t[i - 1] + (level - p[i - 1]) / (p[i] - p[i - 1]) * (t[i] - t[i - 1])
@@ -227,7 +231,10 @@ def main():
     ref2d = {}
     for name in REFERENCE_2D:
         tr, pr = reference_2d(name)
-        ref2d[name] = {"z_m": list(REFERENCE_2D[name]), "plateau_p_star": window_mean(tr, pr, *PLATEAU),
+        early = [v for ti, v in zip(tr, pr) if ti < PLATEAU[0]]
+        ref2d[name] = {"z_m": list(REFERENCE_2D[name]), "impact_t_star": first_crossing(tr, pr, IMPACT_P_STAR),
+                       "first_peak_p_star": max(early) if early else None,
+                       "plateau_p_star": window_mean(tr, pr, *PLATEAU),
                        "first_half_p_star": window_mean(tr, pr, PLATEAU[0], half),
                        "second_half_p_star": window_mean(tr, pr, half, PLATEAU[1])}
     results = {"experiment_P1": ref, "experiment_P2": ref2, "reference_2d": ref2d, "readings": {}, "readings_P2": {},
@@ -280,7 +287,11 @@ def main():
                 continue
             if name in ref_axes:
                 ref_axes[name].plot(t, moving_average(t, p, SMOOTH_T_STAR), lw=1, label=label)
-            m = {"plateau_p_star": window_mean(t, p, *PLATEAU), "first_half_p_star": window_mean(t, p, PLATEAU[0], half),
+            smoothed = moving_average(t, p, SMOOTH_T_STAR)
+            early = [v for ti, v in zip(t, smoothed) if ti < PLATEAU[0]]
+            m = {"impact_t_star": first_crossing(t, smoothed, IMPACT_P_STAR),
+                 "first_peak_p_star": max(early) if early else None,
+                 "plateau_p_star": window_mean(t, p, *PLATEAU), "first_half_p_star": window_mean(t, p, PLATEAU[0], half),
                  "second_half_p_star": window_mean(t, p, half, PLATEAU[1])}
             m["plateau_error"] = None if m["plateau_p_star"] is None else m["plateau_p_star"] / r["plateau_p_star"] - 1.0
             results["readings_2d"].setdefault(name, {})[f"{d0_mm:g}"] = m
@@ -347,14 +358,17 @@ def main():
     rows_2d = []
     for name, r in ref2d.items():
         lo, hi = REFERENCE_2D[name]
-        rows_2d.append([f"{lo}-{hi}", "De Courcy (2D)", f"{r['plateau_p_star']:.3f}",
-                        f"{r['first_half_p_star']:.3f} / {r['second_half_p_star']:.3f}"])
+        rows_2d.append([f"{lo}-{hi}", "De Courcy (2D)", f"{r['impact_t_star']:.2f}", f"{r['first_peak_p_star']:.3f}",
+                        f"{r['plateau_p_star']:.3f}", f"{r['first_half_p_star']:.3f} / {r['second_half_p_star']:.3f}"])
         for d0, m in results["readings_2d"].get(name, {}).items():
             if m["plateau_p_star"] is None:
                 continue
-            rows_2d.append([f"{lo}-{hi}", d0, f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)",
+            imp = "none" if m["impact_t_star"] is None else f"{m['impact_t_star']:.2f}"
+            rows_2d.append([f"{lo}-{hi}", d0, imp, f"{m['first_peak_p_star']:.3f}",
+                            f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)",
                             f"{m['first_half_p_star']:.3f} / {m['second_half_p_star']:.3f}"])
-    print_table(["sensor line z [m]", "d0 [mm]", f"mean {PLATEAU[0]}-{PLATEAU[1]} (error)",
+    print_table(["sensor line z [m]", "d0 [mm]", "p* = 0.1 at t*", f"largest before {PLATEAU[0]}",
+                 f"mean {PLATEAU[0]}-{PLATEAU[1]} (error)",
                  f"mean {PLATEAU[0]}-{half:g} / {half:g}-{PLATEAU[1]}"], rows_2d)
 
 if __name__ == "__main__":

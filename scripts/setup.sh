@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libspdlog-dev
   libzip-dev libtinyxml2-dev nlohmann-json3-dev zlib1g-dev zip unzip file
   qemu-user   # tests/portable_cpu_test.sh: the x86-64 flume on an emulated CPU without AVX
-  python3 python3-numpy python3-scipy python3-matplotlib python3-h5py
+  python3 python3-numpy python3-scipy python3-matplotlib python3-h5py python3-yaml
 )
 for option in "$@"; do
   case "$option" in
