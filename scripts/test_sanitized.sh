@@ -25,7 +25,10 @@
 #                                      T/100 versions, same code, still run);
 #   FullScaleDamBreak                  RepulsiveWalls.HardenedWallHoldsTheFullScaleDamBreakAtTheFarCorner
 #                                      (two dam breaks of about 7,000 steps; the same wall code runs
-#                                      in the other RepulsiveWalls.* and StabilityHardCases.* tests).
+#                                      in the other RepulsiveWalls.* and StabilityHardCases.* tests);
+#   ^DamBreakWall\.                    the dam break on a wall against the 2D reference (about
+#                                      15,500 steps; the Adami walls' code runs in
+#                                      StabilityHardCases.AdamiWalls* and AdamiWalls.*).
 # The SPH time stepping is still sanitized: DamBreak.*, StabilityHardCases.*, MonitorTrip.*,
 # PhysicsOptions.*, FluidFromGeometry.* and the coupling run tests all step the solver.
 # Set COFLUME_SANITIZE_EXCLUDE='' to run everything.
@@ -38,7 +41,7 @@ jobs="${COFLUME_JOBS:-$(nproc)}"
 opt="${COFLUME_SANITIZE_OPT:--O0}"
 solver_opt="${COFLUME_SANITIZE_SOLVER_OPT--O1}"
 exclude=()
-COFLUME_SANITIZE_EXCLUDE="${COFLUME_SANITIZE_EXCLUDE-^StillWater\.|^PacketAbsorption\..*AtT400$|FullScaleDamBreak}"
+COFLUME_SANITIZE_EXCLUDE="${COFLUME_SANITIZE_EXCLUDE-^StillWater\.|^PacketAbsorption\..*AtT400$|FullScaleDamBreak|^DamBreakWall\.}"
 if [[ -n "$COFLUME_SANITIZE_EXCLUDE" ]]; then exclude=(-E "$COFLUME_SANITIZE_EXCLUDE"); fi
 
 start_s=$(date +%s)
