@@ -110,7 +110,13 @@ def points(args):
     for p in pts:
         p["base"] = args.base
         p["d0_m"] = lnec_scene.WAVE_HEIGHT_M / p["h_over_d0"]
-        p["end_time_s"] = args.partial_time if p["partial"] else lnec_scene.END_TIME_S
+        p["end_time_s"] = args.partial_time if p["partial"] else args.end_time
+    if getattr(args, "only", None):
+        unknown = sorted(set(args.only) - {p["name"] for p in pts})
+        if unknown:
+            raise SystemExit(f"--only: no point named {', '.join(unknown)} with --base {args.base} "
+                             f"(points: {', '.join(p['name'] for p in pts)})")
+        pts = [p for p in pts if p["name"] in args.only]
     return pts
 
 
@@ -784,7 +790,10 @@ def main():
     ap.add_argument("--threads", type=int, default=1, help="threads per point (1 is fastest on a loaded 2-core machine)")
     ap.add_argument("--max-wall", type=float, default=0.0,
                     help="stop each point after this many wall seconds (throughput probe; 0: no limit)")
-    ap.add_argument("--only", nargs="*", help="run only these points")
+    ap.add_argument("--only", nargs="*", help="plan, run or collect only these points")
+    ap.add_argument("--end-time", type=float, default=lnec_scene.END_TIME_S,
+                    help="simulated seconds of the full points (default: the case's 12 s; shorter for a smoke "
+                         "test of the study's machinery, e.g. the Slurm test)")
     ap.add_argument("--options-h", type=int, default=10, help="H/d0 of the options sweep")
     ap.add_argument("--base", choices=sorted(BASES), default="seed",
                     help="physics of the resolution points and base of the options (seed: the study's own; "

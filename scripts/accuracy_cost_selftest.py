@@ -37,7 +37,7 @@ def composition_rules(flume):
     the corrected kernel's h_coef and gradient correction (it spells them), another density model
     replaces the base's section (no delta-SPH key left), a base laid over another has both."""
     with tempfile.TemporaryDirectory() as tmp:
-        args = argparse.Namespace(study=tmp, base="adami_corrected", options_h=10, partial_time=0.1,
+        args = argparse.Namespace(study=tmp, base="adami_corrected", options_h=10, partial_time=0.1, end_time=12.0,
                                   snapshot_interval=0.5, flume=flume, threads=1, slurm_time="1:00:00")
         ac.plan(args)
         base = resolved(flume, os.path.join(tmp, "res_H10", "scene.yaml"))
@@ -77,7 +77,7 @@ def store_rules():
     so does a stored entry of another study (a probe elsewhere); a study result otherwise wins; saving keeps the entries the study did not touch, and an entry of the
     same name with other physics beside the new one; NaN goes to the file as null and comes back; a
     stored finest run without per-gauge heights gives no height error against it (no crash)."""
-    args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1)
+    args = argparse.Namespace(base="repulsive_corrected", options_h=10, partial_time=0.1, end_time=12.0)
     pts = {p["name"]: p for p in ac.points(args)}
     done = {**pts["res_H10"], "status": "completed", "wall_time_s": 200.0, "height_error_vs_finest": float("nan")}
     other = {**pts["res_H15"], "status": "completed", "physics": ac.physics_layers("dynamic_corrected")}
@@ -198,7 +198,7 @@ def planned_scenes_pass_check(flume):
     with tempfile.TemporaryDirectory() as tmp:
         for base in sorted(ac.BASES):
             study = os.path.join(tmp, base)
-            args = argparse.Namespace(study=study, base=base, options_h=10, partial_time=0.1, snapshot_interval=0.5,
+            args = argparse.Namespace(study=study, base=base, options_h=10, partial_time=0.1, end_time=12.0, snapshot_interval=0.5,
                                       flume=flume, threads=1, slurm_time="1:00:00")
             cmds = ac.plan(args)
             check(len(cmds) == len(ac.RESOLUTIONS_FULL) + len(ac.RESOLUTIONS_PARTIAL) + len(ac.options_for(base)),

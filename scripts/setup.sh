@@ -5,6 +5,8 @@
 #   scripts/setup.sh --fuzz   also clang with libFuzzer and its OpenMP runtime (scripts/fuzz.sh)
 #   scripts/setup.sh --paraview  also ParaView 5.11 with its Python and Xvfb (tests/paraview_test.sh,
 #                             scripts/paraview_view.py headless)
+#   scripts/setup.sh --slurm  also Slurm's controller and node daemons and munge (tests/slurm_array_test.sh
+#                             brings up a single-node cluster of its own; nothing is configured system-wide)
 set -euo pipefail
 
 packages=(
@@ -19,7 +21,8 @@ for option in "$@"; do
   case "$option" in
     --fuzz) packages+=(clang libclang-rt-dev libomp-dev) ;;
     --paraview) packages+=(paraview python3-paraview xvfb xauth) ;;
-    *) echo "setup: unknown option '$option' (expected --fuzz, --paraview or nothing)" >&2; exit 2 ;;
+    --slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
+    *) echo "setup: unknown option '$option' (expected --fuzz, --paraview, --slurm or nothing)" >&2; exit 2 ;;
   esac
 done
 

@@ -52,6 +52,14 @@ add_test(NAME ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDra
 set_tests_properties(ParaView.EveryXdmfReaderShowsOneCellPerParticleAndTheViewScriptDrawsTheFluid
                      PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# The accuracy study's job array (scripts/accuracy_cost.py plan) submitted to a single-node Slurm
+# cluster the test brings up in its own folder, waited for and collected. Skipped where Slurm is not
+# installed (scripts/setup.sh --slurm; CI installs it and runs the test itself: scripts/test_slurm.sh).
+add_test(NAME Slurm.AccuracyStudyRunsAsAJobArrayOnASingleNodeCluster
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm_array_test.sh $<TARGET_FILE:flume>)
+set_tests_properties(Slurm.AccuracyStudyRunsAsAJobArrayOnASingleNodeCluster
+                     PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # The x86-64 flume and fluid library on an emulated CPU without AVX (qemu-user, Nehalem): the v3
 # flume must fault there, `flume` must choose the x86-64 one, the fluid's tests pass, and a run is
 # bit-identical to the same run here. Skipped without qemu-x86_64 (scripts/setup.sh installs it).
