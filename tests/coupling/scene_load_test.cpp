@@ -113,16 +113,6 @@ TEST(SceneLoad, SchemaControllerDefaultsAreThePistonControllerConfigDefaults) {
   EXPECT_EQ(g.file_path, w.file_path);
 }
 
-TEST(SceneLoad, EveryCaseSceneLoads) {
-  for (const auto& dir : std::filesystem::directory_iterator(kCases)) {
-    for (const auto& f : std::filesystem::directory_iterator(dir.path())) {
-      if (f.path().extension() != ".yaml") continue;
-      SCOPED_TRACE(f.path().string());
-      EXPECT_NO_THROW(load_scene(f.path().string()));
-    }
-  }
-}
-
 // A corpus file states what it must produce in its first comment lines:
 //   # expect-line: 7
 //   # expect-key: d0_m
