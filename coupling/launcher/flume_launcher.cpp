@@ -88,6 +88,11 @@ int main(int, char** argv) {
       fail("no flume program this CPU runs in " + folders[0].string() + " or " + folders[1].string() +
            " (looked for flume-<level>, level one of " + level_names() + ")");
   }
+  // The program would start itself again with passive waiting (coupling/app/main.cpp,
+  // prefer_passive_waiting) unless the user chose a policy; setting it here, under the same rule,
+  // saves that second start.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && std::getenv("GOMP_SPINCOUNT") == nullptr)
+    setenv("OMP_WAIT_POLICY", "passive", 1);
   execv(program.c_str(), argv);
   fail("cannot start " + program.string() + ": " + std::strerror(errno));
 }
