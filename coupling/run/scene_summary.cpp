@@ -143,6 +143,11 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                        s.assumed_particle_steps_per_s / s.threads / 1e6, s.lanes,
                        s.timing_note.empty() ? "not timed here" : "timing stopped: " + s.timing_note);
   }
+  // Float pairs run in eight float lanes whatever the CPU; with AVX-512 the double loops take eight
+  // doubles per register too, and the float ones measured 20-30 % slower (docs/performance_sph.md).
+  if (scene.physics.pair_arithmetic == "float" && s.lanes == std::string("AVX-512"))
+    out += "WARNING:        physics.pair_arithmetic: float is slower than double on this CPU (eight float lanes "
+           "against the AVX-512 double columns: 0.73-0.81x measured, docs/performance_sph.md)\n";
   out += controller_lines(scene);
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);

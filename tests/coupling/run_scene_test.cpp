@@ -257,6 +257,22 @@ TEST(SceneSummary, RunTimeEstimateComesFromTimedStepsOfTheSceneItself) {
   EXPECT_NE(format_summary(tiny, untimed).find("not timed here"), std::string::npos);
 }
 
+// Float pairs are slower than the AVX-512 double columns (docs/performance_sph.md): check warns there,
+// and only there and only for float.
+TEST(SceneSummary, WarnsThatFloatPairsAreSlowerOnACpuWithAvx512Lanes) {
+  scene::Scene tiny = scene::load_scene(kTiny);
+  SceneSummary s = summarise_scene(tiny, 1, TimingBudget{.wall_s = 0.0, .max_steps = 0});
+  const auto warns = [&](const std::string& arithmetic, const std::string& lanes) {
+    tiny.physics.pair_arithmetic = arithmetic;
+    s.lanes = lanes;
+    return format_summary(tiny, s).find("pair_arithmetic: float is slower") != std::string::npos;
+  };
+  EXPECT_TRUE(warns("float", "AVX-512"));
+  EXPECT_FALSE(warns("float", "AVX2"));
+  EXPECT_FALSE(warns("float", "SSE2"));
+  EXPECT_FALSE(warns("double", "AVX-512"));
+}
+
 // physics.settle_s is stepped by the Fluid's constructor; check must not run it (a 1 s settle of a
 // 44k-particle scene took over 10 min). Here 60 s of settling (the bound's largest) would be about
 // 250,000 steps of the tiny scene, beyond the test's time limit: the summary builds the fluid
