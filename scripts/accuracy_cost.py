@@ -18,7 +18,7 @@ the same way whichever ran them.
 
 Points (names): res_H10, res_H15, res_H20, res_H30, res_H40 (H/d0 = 10 ... 40, full 12 s), res_H60
 (partial: `--partial-time` simulated seconds; the full cost is extrapolated from its throughput and
-labelled so), and at `--options-h` the options: opt_shepard_all, opt_shepard_near, opt_delta_sph,
+labelled so; `--partial-h` with no value runs it for the full time too), and at `--options-h` the options: opt_shepard_all, opt_shepard_near, opt_delta_sph,
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_hardened_walls,
 opt_wendland_h16, opt_quadratic_h13, opt_wendland_h16_hardened, opt_kgc_hardened,
 opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the baseline is res_H<options-h>).
@@ -100,10 +100,10 @@ PROGRESS_RE = re.compile(r"t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s .*steps (\d+) .* 
 def points(args):
     pts = []
     base = physics_layers(args.base)
-    for r in RESOLUTIONS_FULL:
-        pts.append({"name": f"res_H{r}", "h_over_d0": r, "kind": "resolution", "partial": False, "physics": base})
-    for r in RESOLUTIONS_PARTIAL:
-        pts.append({"name": f"res_H{r}", "h_over_d0": r, "kind": "resolution", "partial": True, "physics": base})
+    partial = getattr(args, "partial_h", RESOLUTIONS_PARTIAL)
+    for r in RESOLUTIONS_FULL + RESOLUTIONS_PARTIAL:
+        pts.append({"name": f"res_H{r}", "h_over_d0": r, "kind": "resolution", "partial": r in partial,
+                    "physics": base})
     for name, option in options_for(args.base).items():
         pts.append({"name": name, "h_over_d0": args.options_h, "kind": "option", "partial": False,
                     "option": option, "physics": physics_layers(args.base, option)})
@@ -799,6 +799,9 @@ def main():
                     help="physics of the resolution points and base of the options (seed: the study's own; "
                          "one study folder per base)")
     ap.add_argument("--partial-time", type=float, default=0.1, help="simulated seconds of the partial points")
+    ap.add_argument("--partial-h", type=int, nargs="*", default=RESOLUTIONS_PARTIAL,
+                    help="the H/d0 of the resolution points run for --partial-time only (default: 60; "
+                         "none given: every resolution point runs the full time, e.g. the seed case in full)")
     ap.add_argument("--snapshot-interval", type=float, default=0.5)
     ap.add_argument("--flume", default=os.path.join(REPO, "build", "flume"))
     ap.add_argument("--slurm-time", default="48:00:00")
