@@ -4,7 +4,8 @@
 # spool, logs and ports in this test's own folder. scripts/accuracy_cost.py plans two points of the
 # LNEC study for 0.02 simulated seconds, the slurm_array.sh it writes is submitted as it is, the test
 # waits for both array tasks and collects the study: both points completed, each run by its own task.
-#   tests/slurm_array_test.sh FLUME      (exit 77 where Slurm or munge is not installed)
+#   tests/slurm_array_test.sh FLUME      (exit 77 where Slurm or munge is not installed, or where no
+#                                         cgroup file system is mounted)
 set -euo pipefail
 flume="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,6 +15,12 @@ for tool in munged munge slurmctld slurmd sbatch squeue sinfo; do
     exit 77
   fi
 done
+# Slurm 22.05's slurmd needs a cgroup file system even with proctrack/linuxproc and task/none; a chroot
+# without /sys (as ../shared/tools/fresh-check's tree) has none, and the cluster cannot come up there.
+if ! grep -qs " /sys/fs/cgroup " /proc/mounts; then
+  echo "slurm test: slurmd cannot run here: no cgroup file system is mounted at /sys/fs/cgroup"
+  exit 77
+fi
 work="$(mktemp -d)"
 stop_cluster() {
   local rc=$?
@@ -45,7 +52,7 @@ print(*[x.getsockname()[1] for x in s])')
 user="$(id -un)"
 cat > "$work/slurm.conf" <<EOF
 ClusterName=coflume_test
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 AuthType=auth/munge
@@ -67,7 +74,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
 ReturnToService=2
-NodeName=localhost CPUs=$(nproc) State=UNKNOWN
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=flume Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$work/slurm.conf"
