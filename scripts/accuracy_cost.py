@@ -45,10 +45,10 @@ import numpy as np
 import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import lnec_analyse  # noqa: E402
 import lnec_scene  # noqa: E402
+from flume_series import default_flume  # noqa: E402
 
 RESOLUTIONS_FULL = [10, 15, 20, 30, 40]
 RESOLUTIONS_PARTIAL = [60]
@@ -63,7 +63,7 @@ def load_table(path=STUDY_TABLE):
     for name, b in table["bases"].items():
         if b.get("over") is not None and b["over"] not in table["bases"]:
             raise SystemExit(f"{path}: bases.{name}.over: expected one of the bases ({', '.join(table['bases'])}), "
-                             f"got '{b['on']}'")
+                             f"got '{b['over']}'")
     return table
 
 
@@ -179,10 +179,14 @@ def plan(args):
     os.makedirs(study, exist_ok=True)
     flume = os.path.abspath(args.flume)
     cmds = []
+    tops = {}   # H/d0 -> the top layer file of the base at that resolution, written once
     for p in points(args):
         d = os.path.join(study, p["name"])
         os.makedirs(d, exist_ok=True)
-        top = write_layers(study, args.base, p["h_over_d0"], args.snapshot_interval)
+        h = p["h_over_d0"]
+        if h not in tops:
+            tops[h] = write_layers(study, args.base, h, args.snapshot_interval)
+        top = tops[h]
         keys = {"physics": p["option"]} if p.get("option") else {}
         if p["end_time_s"] != lnec_scene.END_TIME_S:
             keys["end_time_s"] = p["end_time_s"]
@@ -210,9 +214,7 @@ def plan(args):
 
 
 def run(args):
-    cmds = plan(args)
-    if args.only:
-        cmds = [c for c in cmds if c[0] in args.only]
+    cmds = plan(args)   # --only already applied (points)
     pending = list(cmds)
     active = []
 
@@ -803,7 +805,8 @@ def main():
                     help="the H/d0 of the resolution points run for --partial-time only (default: 60; "
                          "none given: every resolution point runs the full time, e.g. the seed case in full)")
     ap.add_argument("--snapshot-interval", type=float, default=0.5)
-    ap.add_argument("--flume", default=os.path.join(REPO, "build", "flume"))
+    ap.add_argument("--flume", default=default_flume(),
+                    help="the flume the points run (default: the build tree's, else the one on PATH)")
     ap.add_argument("--slurm-time", default="48:00:00")
     ap.add_argument("--doc", help="write this Markdown page (collect)")
     ap.add_argument("--store", help="result store read and updated by collect (default with --doc: "

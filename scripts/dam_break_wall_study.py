@@ -47,7 +47,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from flume_series import read_csv, resolved_scene, set_arguments  # noqa: E402
+from flume_series import default_flume, read_csv, resolved_scene, set_arguments  # noqa: E402
 
 H_M = 0.6
 G_M_S2 = 9.81
@@ -210,7 +210,7 @@ def plateau_profile(cols, probe_heights):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--flume", default=os.path.join(HERE, "..", "build", "flume"))
+    ap.add_argument("--flume", default=default_flume())
     ap.add_argument("--scene", default=os.path.join(HERE, "..", "cases", "dam_break", "zhou_impact.yaml"))
     ap.add_argument("--runs", default="runs/dam_break_wall")
     ap.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
@@ -285,9 +285,9 @@ def main():
             t, p = probe_series(cols, name + "_face")
             if not t:
                 continue
-            if name in ref_axes:
-                ref_axes[name].plot(t, moving_average(t, p, SMOOTH_T_STAR), lw=1, label=label)
             smoothed = moving_average(t, p, SMOOTH_T_STAR)
+            if name in ref_axes:
+                ref_axes[name].plot(t, smoothed, lw=1, label=label)
             early = [v for ti, v in zip(t, smoothed) if ti < PLATEAU[0]]
             m = {"impact_t_star": first_crossing(t, smoothed, IMPACT_P_STAR),
                  "first_peak_p_star": max(early) if early else None,
