@@ -42,18 +42,28 @@ void LinearFlume::cache(double dt) {
   cached_dt_ = dt;
 }
 
-void LinearFlume::step(double u, double dt) {
+void LinearFlume::step(double u, double dt, double v) {
   if (!(dt > 0.0)) throw std::invalid_argument("wavemaker: linear flume step needs dt_s > 0");
   if (dt != cached_dt_) cache(dt);
   const std::size_t n = eta_.size();
   double* eta = eta_.data();
   double* psi = psi_.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = eta[i], p = psi[i];
-    eta[i] = c_[i] * e + a_[i] * p + b_[i] * u;
-    psi[i] = cp_[i] * e + c_[i] * p + dp_[i] * u;
+  if (v == 0.0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = eta[i], p = psi[i];
+      eta[i] = c_[i] * e + a_[i] * p + b_[i] * u;
+      psi[i] = cp_[i] * e + c_[i] * p + dp_[i] * u;
+    }
+  } else {
+    // Mode i = 1, 2, ... (index 0, 1, ...) sees u + (-1)^i v.
+    const double forcing[2] = {u - v, u + v};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = eta[i], p = psi[i], f = forcing[i & 1U];
+      eta[i] = c_[i] * e + a_[i] * p + b_[i] * f;
+      psi[i] = cp_[i] * e + c_[i] * p + dp_[i] * f;
+    }
   }
-  eta0_ += config_.depth_m / config_.length_m * u * dt;
+  eta0_ += config_.depth_m / config_.length_m * (u + v) * dt;
   paddle_m_ += u * dt;
   time_s_ += dt;
 }

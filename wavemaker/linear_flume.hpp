@@ -5,6 +5,9 @@
 // omega_i^2 = g kappa_i tanh(kappa_i d), beta_i = 2 tanh(kappa_i d)/(kappa_i l):
 //   eta_0' = (d/l) U,  eta_i' = (omega_i^2/g) psi_i + beta_i U,  psi_i' = -g eta_i,
 //   eta(x, t) = eta_0 + sum_i eta_i cos(kappa_i x).
+// The wall at x = l may move too, as a second piston with velocity V into the water (the hybrid
+// fluid's far field, linear_far_field.hpp): by the mirror x -> l - x, cos(kappa_i (l - x)) =
+// (-1)^i cos(kappa_i x), it adds (d/l) V to eta_0' and (-1)^i beta_i V to eta_i'.
 // step() is the exact zero-order-hold solution over dt for a constant U (no time-step error).
 // Energy per unit width and density, U = 0: E = (l/2) sum_i [(g/2) eta_i^2 + (omega_i^2/(2g)) psi_i^2].
 // Mode count: kappa_max = I pi / l of about 25/d resolves the far field; about 80/d or more where a
@@ -25,9 +28,10 @@ class LinearFlume {
  public:
   explicit LinearFlume(const LinearFlumeConfig& config);
 
-  // Advance by dt_s with the paddle velocity held at u [m/s]. The paddle position (integral of U)
-  // is tracked for gauges that move with the paddle. Coefficients are cached per dt (no allocation).
-  void step(double paddle_velocity_m_per_s, double dt_s);
+  // Advance by dt_s with the paddle velocity held at u [m/s] (and the far end's velocity into the
+  // water at v [m/s], 0 for the fixed wall). The paddle position (integral of U) is tracked for
+  // gauges that move with the paddle. Coefficients are cached per dt (no allocation).
+  void step(double paddle_velocity_m_per_s, double dt_s, double far_end_velocity_m_per_s = 0.0);
 
   double time_s() const { return time_s_; }
   double paddle_position_m() const { return paddle_m_; }

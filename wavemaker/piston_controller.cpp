@@ -11,7 +11,7 @@ namespace coflume::wavemaker {
 namespace {
 
 constexpr std::uint32_t kStateMagic = 0x50435354;  // "PCST"
-constexpr std::uint32_t kStateVersion = 1;
+constexpr std::uint32_t kStateVersion = 2;  // 2 adds the incident input; 1 is still read
 constexpr double kTimeMatch_s = 1e-9;
 // Most warnings kept in the log (later episodes are still counted).
 constexpr std::size_t kMaxWarnings = 1000;
@@ -25,6 +25,9 @@ const PistonControllerConfig& validated(const PistonControllerConfig& c) {
   if (!(c.limits.max_displacement_m > 0.0)) throw std::invalid_argument("wavemaker: limits.max_displacement_m must be > 0");
   if (!(c.limits.max_acceleration_m_per_s2 > 0.0))
     throw std::invalid_argument("wavemaker: limits.max_acceleration_m_per_s2 must be > 0");
+  if (c.incident_from_input && c.generation.signal != "none")
+    throw std::invalid_argument("wavemaker: a controller with incident_from_input takes generation.signal none, not '" +
+                                c.generation.signal + "'");
   return c;
 }
 
@@ -66,6 +69,13 @@ PistonController::PistonController(const PistonControllerConfig& config)
 
 PistonController::~PistonController() = default;
 
+void PistonController::set_incident_elevation_m(double eta_i) {
+  if (!config_.incident_from_input)
+    throw std::logic_error("wavemaker: set_incident_elevation_m on a controller without incident_from_input");
+  if (!std::isfinite(eta_i)) throw std::invalid_argument("wavemaker: incident_elevation_m must be finite");
+  incident_m_ = eta_i;
+}
+
 void PistonController::set_measured_elevation_m(double eta_m) {
   if (!std::isfinite(eta_m)) throw std::invalid_argument("wavemaker: measured_elevation_m must be finite");
   measured_m_ = eta_m;
@@ -102,7 +112,7 @@ void PistonController::do_step(double t, double h) {
     throw std::invalid_argument("wavemaker: do_step at t_s = " + std::to_string(t) + " but the controller is at " +
                                 std::to_string(time_s_));
   // Explicit coupling: the error of time t is held over the step.
-  held_target_m_ = signal_->at(t).elevation_at_gauge_m;
+  held_target_m_ = signal_->at(t).elevation_at_gauge_m + 2.0 * incident_m_;
   held_error_m_ = held_target_m_ - measured_m_;
   const double t_end = t + h;
   solver_->advance(t, t_end, y_.data());
@@ -116,7 +126,7 @@ void PistonController::do_step(double t, double h) {
   rhs(t_end, y_.data(), dy);
   position_m_ = target.position_m + y_[static_cast<std::size_t>(nf_)];
   velocity_m_per_s_ = target.velocity_m_per_s + dy[nf_];
-  target_elevation_m_ = target.elevation_at_gauge_m;
+  target_elevation_m_ = target.elevation_at_gauge_m + 2.0 * incident_m_;
   time_s_ = t_end;
   // Acceleration and stroke limits.
   apply_limits(h, target);
@@ -182,6 +192,7 @@ std::vector<std::byte> PistonController::get_state() const {
   put(out, time_s_);
   for (double v : y_) put(out, v);
   put(out, measured_m_);
+  put(out, incident_m_);
   put(out, held_error_m_);
   put(out, position_m_);
   put(out, velocity_m_per_s_);
@@ -203,8 +214,8 @@ void PistonController::set_state(std::span<const std::byte> in) {
   get(in, magic);
   get(in, version);
   get(in, n);
-  if (magic != kStateMagic || version != kStateVersion)
-    throw std::invalid_argument("wavemaker: bytes are not a piston controller state (version 1)");
+  if (magic != kStateMagic || (version != kStateVersion && version != 1))
+    throw std::invalid_argument("wavemaker: bytes are not a piston controller state (version 1 or 2)");
   if (n != y_.size())
     throw std::invalid_argument("wavemaker: controller state has " + std::to_string(n) + " ODE states, this configuration " +
                                 std::to_string(y_.size()));
@@ -212,15 +223,17 @@ void PistonController::set_state(std::span<const std::byte> in) {
   get(in, t);
   std::vector<double> y(n);
   for (double& v : y) get(in, v);
-  double meas, held, pos, vel, tgt, lp, lv, es, eo;
+  double meas, incident = 0.0, held, pos, vel, tgt, lp, lv, es, eo;
   std::uint8_t ea, sa, aa;
   long ss, as;
-  get(in, meas); get(in, held); get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
+  get(in, meas);
+  if (version >= 2) get(in, incident);
+  get(in, held); get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
   get(in, ea); get(in, es); get(in, eo); get(in, sa); get(in, aa); get(in, ss); get(in, as);
   if (!in.empty()) throw std::invalid_argument("wavemaker: controller state bytes are longer than expected");
   time_s_ = t;
   std::copy(y.begin(), y.end(), y_.begin());
-  measured_m_ = meas; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
+  measured_m_ = meas; incident_m_ = incident; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
   last_position_ = lp; last_velocity_ = lv;
   event_ = {ea != 0, es, eo};
   stroke_active_ = sa != 0; accel_active_ = aa != 0;

@@ -43,6 +43,21 @@ TEST(LinearFlume, ZeroOrderHoldStepIsExactForConstantPaddleVelocity) {
   EXPECT_NEAR(a.gauge_elevation_m(moving), a.elevation_m(0.105), 1e-15);
 }
 
+TEST(LinearFlume, FarEndPistonIsTheMirrorImageOfThePaddle) {
+  // The far end moving with V into the water (the hybrid far field's inlet) gives eta(x) of a flume
+  // whose paddle moves with V, read at l - x: the (-1)^i mode signs and the volume term.
+  const double l = 3.0;
+  LinearFlume right({d, l, 240, g}), left({d, l, 240, g});
+  for (int n = 0; n < 300; ++n) {
+    const double v = 0.01 * std::sin(5.0 * 0.01 * n);
+    right.step(0.0, 0.01, v);
+    left.step(v, 0.01);
+  }
+  for (double x : {0.0, 0.5, 1.5, 2.9, 3.0}) EXPECT_NEAR(right.elevation_m(x), left.elevation_m(l - x), 1e-15) << x;
+  EXPECT_NEAR(right.mean_level_m(), left.mean_level_m(), 1e-18);
+  EXPECT_GT(std::abs(right.elevation_m(3.0)), 1e-3);  // the far end did make waves
+}
+
 // Least-squares amplitude of eta(x, t) at frequency w over the samples.
 double amplitude_at(const std::vector<double>& t, const std::vector<double>& eta, double w) {
   double cc = 0, ss = 0, cs = 0, ec = 0, es = 0;

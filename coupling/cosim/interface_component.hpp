@@ -1,0 +1,80 @@
+#pragma once
+// The hybrid fluid's interface (docs/coupling.md, "Hybrid fluid"): the linear far field from the real
+// paddle to x_i (wavemaker/linear_far_field.hpp) and the near field's inlet, a virtual piston at x_i
+// whose absorbing controller (wavemaker::PistonController with incident_from_input) sends on the wave
+// the far field brings and absorbs what the near field sends back. It stands between the real
+// paddle's controller and the near-field fluid: to the controller it is the fluid, to the near field
+// it is the controller.
+//
+// Variables (value reference, causality, unit):
+//   paddle_x_m          1  input   m    real paddle displacement at the end of the step
+//   paddle_u_m_s        2  input   m/s  real paddle velocity at the end of the step
+//   eta_inlet_m         3  input   m    near-field elevation at the inlet's gauge, at the step's start
+//   eta_paddle_gauge_m 10  output  m    far-field elevation at the real paddle's absorption gauge
+//   inlet_x_m          11  output  m    inlet piston displacement (positive into the near field)
+//   inlet_u_m_s        12  output  m/s  inlet piston velocity
+//   eta_incident_m     13  output  m    eta_I: the wave arriving at x_i from the paddle side
+//   eta_returned_m     14  output  m    the far field at x_i less eta_I (what the inlet sends back)
+//   eta_<probe>_m    20+i  output  m    far-field elevation at each probe (0 <= x <= x_i)
+// A step from t to t + h (Gauss-Seidel: real controller, interface, near field): the inlet controller
+// steps with the near-field elevation and eta_I of time t; then the far field steps with the mean of
+// each piston's velocity at both ends of the step (trapezoidal, as LinearFlumeComponent).
+// State: the held inputs, both velocities at the step's start, the far field's modal state and the
+// inlet controller's state; restoring it and stepping on is bit-identical.
+
+#include "coupling/cosim/component.hpp"
+#include "wavemaker/linear_far_field.hpp"
+#include "wavemaker/piston_controller.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace coflume::cosim {
+
+struct FarFieldProbe {
+  std::string name;  // output "eta_<name>_m"
+  double x_m = 0.0;  // 0 <= x <= interface_x_m
+};
+
+struct InterfaceComponentConfig {
+  wavemaker::LinearFarFieldConfig far_field;
+  double paddle_gauge_distance_m = 0.0;  // the real paddle's absorption gauge
+  bool paddle_gauge_moves = true;
+  std::vector<FarFieldProbe> probes;
+  wavemaker::PistonControllerConfig inlet;  // incident_from_input is set by the component
+};
+
+class InterfaceComponent final : public Component {
+ public:
+  // Throws std::invalid_argument naming the field (far field, probes, inlet controller).
+  explicit InterfaceComponent(InterfaceComponentConfig config, std::string model_name = "coflume_hybrid_interface");
+  ~InterfaceComponent() override;
+
+  const wavemaker::LinearFarField& far_field() const { return far_; }
+  const wavemaker::PistonController& inlet() const { return *inlet_; }
+  const InterfaceComponentConfig& config() const { return config_; }
+
+ protected:
+  void do_setup_experiment(TimePoint start, std::optional<TimePoint> stop) override;
+  void do_enter_initialisation() override {}
+  void do_exit_initialisation() override;
+  void do_do_step(TimePoint t, Duration h) override;
+  void do_terminate() override {}
+  void do_get_real(std::span<const ValueReference> references, std::span<double> values) const override;
+  void do_set_real(std::span<const ValueReference> references, std::span<const double> values) override;
+  std::vector<std::uint8_t> do_get_state() const override;
+  void do_set_state(std::span<const std::uint8_t> bytes) override;
+
+ private:
+  static ComponentDescription make_description(const InterfaceComponentConfig& config, std::string model_name);
+  InterfaceComponentConfig config_;
+  wavemaker::LinearFarField far_;
+  std::unique_ptr<wavemaker::PistonController> inlet_;
+  int paddle_gauge_ = -1;
+  std::vector<int> probe_gauges_;
+  double x_end_m_ = 0.0, u_end_m_s_ = 0.0, eta_inlet_m_ = 0.0;  // inputs
+  double u_start_m_s_ = 0.0, inlet_u_start_m_s_ = 0.0;         // velocities at the coming step's start
+};
+
+}  // namespace coflume::cosim

@@ -1,0 +1,220 @@
+// The hybrid fluid's interface (coupling/cosim/interface_component.hpp, docs/theory.md section 8) with a
+// linear near field, against the whole flume in one modal model: the same controller and paddle, the
+// flume cut at x_i into the linear far field and a modal near field behind the inlet piston. Linear
+// theory is the oracle: a transparent interface gives the near field the whole flume's wave and sends
+// nothing back into the far field.
+#include "coupling/cosim/controller_component.hpp"
+#include "coupling/cosim/interface_component.hpp"
+#include "coupling/cosim/linear_flume_component.hpp"
+#include "coupling/cosim/master.hpp"
+#include "wavemaker/absorption_experiment.hpp"
+#include "wavemaker/linear_wave_theory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+
+namespace coflume::cosim {
+namespace {
+
+constexpr double depth_m = 0.325;
+constexpr double g = 9.81;
+constexpr double modes_per_depth = 80.0;  // kappa_max d: the near field at each piston face resolved
+
+struct Wave {
+  double kh, period_s, omega, cg;
+};
+
+Wave wave_of(double kh) {
+  const double k = kh / depth_m;
+  const double omega = std::sqrt(g * k * std::tanh(kh));
+  return {kh, 2.0 * std::numbers::pi / omega, omega, wavemaker::group_velocity_m_per_s(omega, depth_m)};
+}
+
+int modes_for(double length_m) { return static_cast<int>(std::ceil(modes_per_depth / depth_m * length_m / std::numbers::pi)); }
+
+constexpr double steps_per_period = 1000.0;  // an SPH step is T/1000 or shorter
+
+// The real paddle: regular waves, absorbing (order 4), so that what the interface sends back is not
+// sent on again and the far field's error is the interface's own.
+std::unique_ptr<ControllerComponent> paddle(const Wave& w) {
+  auto c = exported_controller_configuration();
+  c.depth_m = depth_m;
+  c.generation.signal = "regular";
+  c.generation.period_s = w.period_s;
+  c.generation.height_m = 0.01;
+  c.generation.ramp_duration_s = 2.0 * w.period_s;
+  c.absorption.rational_fit_order = 4;
+  c.drift.method = "none";
+  return std::make_unique<ControllerComponent>(c);
+}
+
+wavemaker::PistonControllerConfig inlet_controller() {
+  auto c = exported_controller_configuration();
+  c.gauge_distance_m = 0.0;
+  c.absorption.rational_fit_order = 4;
+  c.drift.method = "none";
+  return c;
+}
+
+std::unique_ptr<LinearFlumeComponent> modal_flume(double length_m, std::vector<LinearFlumeProbe> probes, const Wave& w) {
+  LinearFlumeComponentConfig c;
+  c.flume = {depth_m, length_m, modes_for(length_m), g};
+  c.probes = std::move(probes);
+  c.max_step = to_duration(w.period_s / steps_per_period);
+  return std::make_unique<LinearFlumeComponent>(c);
+}
+
+// Complex amplitude of `series` at omega, least squares over whole periods.
+struct Fit {
+  double omega, start_s, end_s;
+  std::complex<double> sum{};
+  double weight = 0.0;
+  void add(double t, double dt, double eta) {
+    if (t <= start_s || t > end_s) return;
+    sum += eta * std::exp(std::complex<double>(0.0, -omega * t)) * dt;
+    weight += dt;
+  }
+  std::complex<double> amplitude() const { return 2.0 * sum / weight; }
+};
+
+struct Crossing {
+  double near_ratio;     // |near field, hybrid| / |near field, whole flume|
+  double near_error;     // |hybrid - whole| / |whole| in the near field (amplitude and phase)
+  double far_returned;   // |hybrid - whole| / |whole at x_i| in the far field: what the interface sends back
+  double incident_error; // |eta_I - whole at x_i| / |whole at x_i|
+  double predicted;      // |R| of the inlet's absorber at this frequency and step (linear theory)
+};
+
+// x_i = 3 m; probes 1.5 m before and 2 m after it; the whole flume long enough that its end's reflection
+// is not back at the near probe before the window ends.
+Crossing cross(const Wave& w) {
+  const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0;
+  const double start_s = 2.0 * w.period_s + x_near / w.cg + 3.0 * w.period_s;
+  const double end_s = start_s + 6.0 * w.period_s;
+  const double c_max = std::sqrt(g * depth_m);
+  const double length_m = 0.5 * (end_s * c_max + x_near) + 2.0;
+
+  Master whole(MasterOptions{.stop = to_time_point(end_s)});
+  whole.add_component("controller", paddle(w));
+  whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
+  whole.connect("fluid.eta_paddle_gauge_m", "controller.eta_measured_m");
+  whole.connect("controller.paddle_x_m", "fluid.paddle_x_m");
+  whole.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+
+  InterfaceComponentConfig ic;
+  ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth, .valid_until_s = end_s + 1.0,
+                  .gravity_m_per_s2 = g};
+  ic.probes = {{"far", x_far}};
+  ic.inlet = inlet_controller();
+  auto interface = std::make_unique<InterfaceComponent>(ic);
+  const double predicted =
+      wavemaker::analytic_reflection(interface->inlet(), w.omega, w.period_s / steps_per_period);
+  Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
+  hybrid.add_component("controller", paddle(w));
+  hybrid.add_component("interface", std::move(interface));
+  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w));
+  hybrid.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
+  hybrid.connect("controller.paddle_x_m", "interface.paddle_x_m");
+  hybrid.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
+  hybrid.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
+  hybrid.connect("interface.inlet_x_m", "fluid.paddle_x_m");
+  hybrid.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+
+  Fit whole_near{w.omega, start_s, end_s}, whole_far = whole_near, hybrid_near = whole_near, hybrid_far = whole_near;
+  Fit whole_interface = whole_near, incident = whole_near;
+  whole.initialise();
+  hybrid.initialise();
+  while (whole.step()) {
+    EXPECT_TRUE(hybrid.step());
+    EXPECT_EQ(whole.time(), hybrid.time());
+    const double t = to_seconds(whole.time()), dt = to_seconds(whole.last_step());
+    whole_near.add(t, dt, whole.value("fluid.eta_near_m"));
+    whole_far.add(t, dt, whole.value("fluid.eta_far_m"));
+    hybrid_near.add(t, dt, hybrid.value("fluid.eta_near_m"));
+    hybrid_far.add(t, dt, hybrid.value("interface.eta_far_m"));
+    whole_interface.add(t, dt, whole.value("fluid.eta_interface_m"));
+    incident.add(t, dt, hybrid.value("interface.eta_incident_m"));
+  }
+  const auto wn = whole_near.amplitude(), hn = hybrid_near.amplitude();
+  const auto wf = whole_far.amplitude(), hf = hybrid_far.amplitude();
+  const auto wi = whole_interface.amplitude();
+  return {std::abs(hn) / std::abs(wn), std::abs(hn - wn) / std::abs(wn), std::abs(hf - wf) / std::abs(wi),
+          std::abs(incident.amplitude() - wi) / std::abs(wi), predicted};
+}
+
+// Linear theory of the inlet (docs/theory.md section 8): with the far field exact, the near field gets
+// (1 - R) eta_I and the far field gets R eta_I back, R the inlet absorber's reflection coefficient at
+// this frequency with the coupling's hold (wavemaker::analytic_reflection). Tolerances: the incident
+// wave within 0.5 % (the far field is exact; what is left is the least-squares fit over six periods and
+// the other frequencies of the ramp's transient); near-field error and the wave sent back within 0.6 %
+// (absolute) of |R|; and the amplitude criterion, the near-field height within 3 %.
+TEST(HybridInterface, ALinearNearFieldReceivesTheWholeFlumesWaveUpToTheInletAbsorbersReflection) {
+  for (double kh : {0.3, 0.5, 0.75, 1.0, 1.5, 2.0}) {
+    const Crossing c = cross(wave_of(kh));
+    std::printf("kh %.2f: incident error %.4f, near amplitude ratio %.4f, near error %.4f, sent back %.4f, "
+                "|R| %.4f\n",
+                kh, c.incident_error, c.near_ratio, c.near_error, c.far_returned, c.predicted);
+    EXPECT_LT(c.incident_error, 0.005) << "kh " << kh;
+    EXPECT_NEAR(c.near_error, c.predicted, 0.006) << "kh " << kh;
+    EXPECT_NEAR(c.far_returned, c.predicted, 0.006) << "kh " << kh;
+    EXPECT_NEAR(c.near_ratio, 1.0, 0.03) << "kh " << kh;
+  }
+}
+
+std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s) {
+  const Wave w = wave_of(1.0);
+  InterfaceComponentConfig ic;
+  ic.far_field = {.depth_m = depth_m, .interface_x_m = 2.0, .modes_per_depth = modes_per_depth,
+                  .valid_until_s = valid_until_s, .gravity_m_per_s2 = g};
+  ic.probes = {{"far", 1.0}};
+  ic.inlet = inlet_controller();
+  auto hybrid = std::make_unique<Master>(MasterOptions{.stop = to_time_point(stop_s)});
+  hybrid->add_component("controller", paddle(w));
+  hybrid->add_component("interface", std::make_unique<InterfaceComponent>(ic));
+  hybrid->add_component("fluid", modal_flume(6.0, {{"near", 1.0}}, w));
+  hybrid->connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
+  hybrid->connect("controller.paddle_x_m", "interface.paddle_x_m");
+  hybrid->connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
+  hybrid->connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
+  hybrid->connect("interface.inlet_x_m", "fluid.paddle_x_m");
+  hybrid->connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+  return hybrid;
+}
+
+TEST(HybridInterface, ARestoredStateStepsOnBitIdentically) {
+  auto master = short_hybrid(4.0, 4.0);
+  master->initialise();
+  for (int i = 0; i < 1500; ++i) ASSERT_TRUE(master->step());  // past the wave's arrival at the inlet
+  const auto saved = master->save_state();
+  std::vector<double> first;
+  for (int i = 0; i < 500; ++i) {
+    ASSERT_TRUE(master->step());
+    for (const char* v : {"interface.eta_far_m", "interface.inlet_x_m", "interface.eta_incident_m", "fluid.eta_near_m"})
+      first.push_back(master->value(v));
+  }
+  master->restore_state(saved);
+  std::size_t k = 0;
+  for (int i = 0; i < 500; ++i) {
+    ASSERT_TRUE(master->step());
+    for (const char* v : {"interface.eta_far_m", "interface.inlet_x_m", "interface.eta_incident_m", "fluid.eta_near_m"})
+      ASSERT_EQ(master->value(v), first[k++]) << v << " at step " << i;
+  }
+  EXPECT_GT(std::abs(first[first.size() - 4]), 1e-4);  // the far probe sees the wave
+}
+
+TEST(HybridInterface, RefusesARunLongerThanItsFaceModelIsExact) {
+  auto master = short_hybrid(5.0, 4.0);
+  try {
+    master->initialise();
+    FAIL() << "a run to 5 s with a far field valid until 4 s was accepted";
+  } catch (const ComponentError& e) {
+    EXPECT_NE(std::string(e.what()).find("exact until t = 4 s"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace coflume::cosim

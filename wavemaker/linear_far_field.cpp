@@ -1,0 +1,73 @@
+#include "wavemaker/linear_far_field.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace coflume::wavemaker {
+
+namespace {
+
+LinearFarFieldConfig validated(const LinearFarFieldConfig& c) {
+  const auto bad = [](const char* field, double value, const char* expected) {
+    throw std::invalid_argument(std::string("wavemaker: linear far field ") + field + " = " + std::to_string(value) +
+                                ", expected " + expected);
+  };
+  if (!(c.depth_m > 0.0)) bad("depth_m", c.depth_m, "> 0");
+  if (!(c.interface_x_m > 0.0)) bad("interface_x_m", c.interface_x_m, "> 0");
+  if (!(c.modes_per_depth >= 10.0)) bad("modes_per_depth", c.modes_per_depth, ">= 10");
+  if (!(c.valid_until_s > 0.0)) bad("valid_until_s", c.valid_until_s, "> 0");
+  if (!(c.gravity_m_per_s2 > 0.0)) bad("gravity_m_per_s2", c.gravity_m_per_s2, "> 0");
+  return c;
+}
+
+int modes_for(double length_m, const LinearFarFieldConfig& c) {
+  const double kappa_max = c.modes_per_depth / c.depth_m;
+  return static_cast<int>(std::ceil(kappa_max * length_m / std::numbers::pi));
+}
+
+LinearFlumeConfig flume_config(double length_m, const LinearFarFieldConfig& c) {
+  return {c.depth_m, length_m, modes_for(length_m, c), c.gravity_m_per_s2};
+}
+
+}  // namespace
+
+double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2) {
+  return 0.5 * std::sqrt(gravity_m_per_s2 * depth_m) * valid_until_s + 10.0 * depth_m;
+}
+
+LinearFarField::LinearFarField(const LinearFarFieldConfig& config)
+    : config_(validated(config)),
+      far_(flume_config(config_.interface_x_m, config_)),
+      face_(flume_config(face_model_length_m(config_.depth_m, config_.valid_until_s, config_.gravity_m_per_s2),
+                         config_)) {
+  far_interface_gauge_ = far_.add_gauge(config_.interface_x_m, false);
+  face_gauge_ = face_.add_gauge(0.0, false);
+}
+
+void LinearFarField::step(double u, double u_inlet, double dt) {
+  far_.step(u, dt, -u_inlet);
+  face_.step(-u_inlet, dt);
+}
+
+double LinearFarField::incident_elevation_m() const {
+  return 0.5 * (far_.gauge_elevation_m(far_interface_gauge_) - face_.gauge_elevation_m(face_gauge_));
+}
+
+double LinearFarField::returned_elevation_m() const {
+  return far_.gauge_elevation_m(far_interface_gauge_) - incident_elevation_m();
+}
+
+void LinearFarField::set_state(const State& state) {
+  if (state.far.eta.size() != static_cast<std::size_t>(far_.mode_count()) ||
+      state.face.eta.size() != static_cast<std::size_t>(face_.mode_count())) {
+    throw std::invalid_argument("LinearFarField::set_state: the state has " + std::to_string(state.far.eta.size()) +
+                                " + " + std::to_string(state.face.eta.size()) + " modes, this far field " +
+                                std::to_string(far_.mode_count()) + " + " + std::to_string(face_.mode_count()));
+  }
+  far_.set_state(state.far);
+  face_.set_state(state.face);
+}
+
+}  // namespace coflume::wavemaker

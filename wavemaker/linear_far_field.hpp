@@ -1,0 +1,75 @@
+#pragma once
+// The hybrid fluid's linear far field (docs/theory.md section 8): from the real paddle at x = 0 to the
+// interface x_i, where the near field (SPH) begins behind a virtual piston, the inlet.
+//
+// Two modal flumes (linear_flume.hpp), stepped with the same inlet velocity U_i (positive towards the
+// near field, i.e. out of the far field):
+//   the far field  F: length x_i, the real paddle at x = 0, its far end moving with the inlet (velocity
+//                     -U_i into F);
+//   the face model Z: the inlet's motion alone (velocity -U_i into Z) at the end of a flume so long that
+//                     nothing it sends comes back before valid_until_s.
+// With Z[U] the elevation a piston's own motion U gives at its face (the outgoing wave and the
+// evanescent near field), linear superposition at the interface gives
+//   eta_F(x_i) = 2 eta_I - Z[U_i],   eta_Z(face) = -Z[U_i],   so   eta_I = (eta_F(x_i) - eta_Z) / 2,
+// the wave arriving at x_i from the paddle side (what the inlet must pass on), exact in linear theory
+// with full dispersion; and F carries exactly the wave the inlet's motion sends back towards the paddle
+// (eta_F's left-going part is 2 eta_I - (eta_I + Z's outgoing part) = what the inlet absorbed as
+// reflection). Both flumes resolve the same kappa_max, so their mode-sum error at the face cancels.
+// Cost per step: O(modes of F + modes of Z), Z growing with valid_until_s (2 sqrt(g d) per second).
+
+#include "wavemaker/linear_flume.hpp"
+
+namespace coflume::wavemaker {
+
+struct LinearFarFieldConfig {
+  double depth_m = 0.0;             // still-water depth of the far field (flat bed), > 0
+  double interface_x_m = 0.0;       // x_i: distance from the real paddle's rest position, > 0
+  double modes_per_depth = 80.0;    // kappa_max d: 80 resolves the near field at a piston face; >= 10
+  double valid_until_s = 0.0;       // the face model is exact up to this time [s], > 0
+  double gravity_m_per_s2 = 9.81;
+};
+
+class LinearFarField {
+ public:
+  // Throws std::invalid_argument naming the field.
+  explicit LinearFarField(const LinearFarFieldConfig& config);
+
+  // Advance by dt_s with the real paddle's velocity u and the inlet's velocity u_inlet held.
+  void step(double paddle_velocity_m_per_s, double inlet_velocity_m_per_s, double dt_s);
+
+  // A gauge in the far field at 0 <= x <= x_i (fixed) or at X + x (moving with the real paddle).
+  int add_gauge(double x_m, bool moves_with_paddle) { return far_.add_gauge(x_m, moves_with_paddle); }
+  double gauge_elevation_m(int gauge) const { return far_.gauge_elevation_m(gauge); }
+  // eta_I at the interface: the wave arriving from the paddle side [m].
+  double incident_elevation_m() const;
+  // eta_F(x_i) - eta_I: what the far field holds at the interface besides the incident wave (the wave
+  // sent back towards the paddle and the inlet's near field) [m].
+  double returned_elevation_m() const;
+
+  double time_s() const { return far_.time_s(); }
+  double valid_until_s() const { return config_.valid_until_s; }
+  const LinearFarFieldConfig& config() const { return config_; }
+  const LinearFlume& far_field() const { return far_; }
+  const LinearFlume& face_model() const { return face_; }
+
+  struct State {
+    LinearFlume::State far, face;
+  };
+  State state() const { return {far_.state(), face_.state()}; }
+  // Throws std::invalid_argument, changing nothing, if the mode counts differ.
+  void set_state(const State& state);
+
+ private:
+  LinearFarFieldConfig config_;
+  LinearFlume far_;
+  LinearFlume face_;
+  int far_interface_gauge_ = -1;
+  int face_gauge_ = -1;
+};
+
+// The face model's length for a far field of this depth valid until t: nothing sent from the face comes
+// back before t (shallow-water speed, the fastest linear wave, plus 10 depths of margin for the
+// modal truncation's precursor).
+double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2);
+
+}  // namespace coflume::wavemaker
