@@ -19,6 +19,8 @@ LinearFarFieldConfig validated(const LinearFarFieldConfig& c) {
   if (!(c.modes_per_depth >= 10.0)) bad("modes_per_depth", c.modes_per_depth, ">= 10");
   if (!(c.valid_until_s > 0.0)) bad("valid_until_s", c.valid_until_s, "> 0");
   if (!(c.gravity_m_per_s2 > 0.0)) bad("gravity_m_per_s2", c.gravity_m_per_s2, "> 0");
+  if (!(c.inlet_gauge_distance_m >= 0.0 && c.inlet_gauge_distance_m < c.interface_x_m))
+    bad("inlet_gauge_distance_m", c.inlet_gauge_distance_m, "in [0, interface_x_m)");
   return c;
 }
 
@@ -44,6 +46,8 @@ LinearFarField::LinearFarField(const LinearFarFieldConfig& config)
                          config_)) {
   far_interface_gauge_ = far_.add_gauge(config_.interface_x_m, false);
   face_gauge_ = face_.add_gauge(0.0, false);
+  far_mirror_gauge_ = far_.add_gauge(config_.interface_x_m - config_.inlet_gauge_distance_m, false);
+  face_inlet_gauge_ = face_.add_gauge(config_.inlet_gauge_distance_m, false);
 }
 
 void LinearFarField::step(double u, double u_inlet, double dt) {
@@ -53,6 +57,10 @@ void LinearFarField::step(double u, double u_inlet, double dt) {
 
 double LinearFarField::incident_elevation_m() const {
   return 0.5 * (far_.gauge_elevation_m(far_interface_gauge_) - face_.gauge_elevation_m(face_gauge_));
+}
+
+double LinearFarField::inlet_target_elevation_m() const {
+  return far_.gauge_elevation_m(far_mirror_gauge_) - face_.gauge_elevation_m(face_inlet_gauge_);
 }
 
 double LinearFarField::returned_elevation_m() const {

@@ -15,6 +15,11 @@
 // with full dispersion; and F carries exactly the wave the inlet's motion sends back towards the paddle
 // (eta_F's left-going part is 2 eta_I - (eta_I + Z's outgoing part) = what the inlet absorbed as
 // reflection). Both flumes resolve the same kappa_max, so their mode-sum error at the face cancels.
+// The inlet's absorber measures at a gauge x_g in front of the inlet (in the near field); its target
+// there is what the gauge would read if the inlet held still and the wave met it as a wall,
+//   tau = eta_F(x_i - x_g) - eta_Z(x_g)   (= 2 eta_I at x_g = 0, 2 cos(k x_g) eta_I for a regular wave),
+// the target with which U = G (tau - eta_m) and the ideal gain G for a gauge at x_g pass eta_I on and
+// absorb what returns (docs/theory.md section 8).
 // Cost per step: O(modes of F + modes of Z), Z growing with valid_until_s (2 sqrt(g d) per second).
 
 #include "wavemaker/linear_flume.hpp"
@@ -26,6 +31,7 @@ struct LinearFarFieldConfig {
   double interface_x_m = 0.0;       // x_i: distance from the real paddle's rest position, > 0
   double modes_per_depth = 80.0;    // kappa_max d: 80 resolves the near field at a piston face; >= 10
   double valid_until_s = 0.0;       // the face model is exact up to this time [s], > 0
+  double inlet_gauge_distance_m = 0.0;  // x_g of the inlet's absorber, 0 <= x_g < x_i
   double gravity_m_per_s2 = 9.81;
 };
 
@@ -42,6 +48,8 @@ class LinearFarField {
   double gauge_elevation_m(int gauge) const { return far_.gauge_elevation_m(gauge); }
   // eta_I at the interface: the wave arriving from the paddle side [m].
   double incident_elevation_m() const;
+  // tau: the inlet absorber's target at its gauge [m].
+  double inlet_target_elevation_m() const;
   // eta_F(x_i) - eta_I: what the far field holds at the interface besides the incident wave (the wave
   // sent back towards the paddle and the inlet's near field) [m].
   double returned_elevation_m() const;
@@ -65,6 +73,8 @@ class LinearFarField {
   LinearFlume face_;
   int far_interface_gauge_ = -1;
   int face_gauge_ = -1;
+  int far_mirror_gauge_ = -1;  // x_i - x_g in F
+  int face_inlet_gauge_ = -1;  // x_g in Z
 };
 
 // The face model's length for a far field of this depth valid until t: nothing sent from the face comes

@@ -11,7 +11,7 @@ namespace coflume::wavemaker {
 namespace {
 
 constexpr std::uint32_t kStateMagic = 0x50435354;  // "PCST"
-constexpr std::uint32_t kStateVersion = 2;  // 2 adds the incident input; 1 is still read
+constexpr std::uint32_t kStateVersion = 2;  // 2 adds the target input; 1 is still read
 constexpr double kTimeMatch_s = 1e-9;
 // Most warnings kept in the log (later episodes are still counted).
 constexpr std::size_t kMaxWarnings = 1000;
@@ -25,8 +25,8 @@ const PistonControllerConfig& validated(const PistonControllerConfig& c) {
   if (!(c.limits.max_displacement_m > 0.0)) throw std::invalid_argument("wavemaker: limits.max_displacement_m must be > 0");
   if (!(c.limits.max_acceleration_m_per_s2 > 0.0))
     throw std::invalid_argument("wavemaker: limits.max_acceleration_m_per_s2 must be > 0");
-  if (c.incident_from_input && c.generation.signal != "none")
-    throw std::invalid_argument("wavemaker: a controller with incident_from_input takes generation.signal none, not '" +
+  if (c.target_from_input && c.generation.signal != "none")
+    throw std::invalid_argument("wavemaker: a controller with target_from_input takes generation.signal none, not '" +
                                 c.generation.signal + "'");
   return c;
 }
@@ -69,11 +69,11 @@ PistonController::PistonController(const PistonControllerConfig& config)
 
 PistonController::~PistonController() = default;
 
-void PistonController::set_incident_elevation_m(double eta_i) {
-  if (!config_.incident_from_input)
-    throw std::logic_error("wavemaker: set_incident_elevation_m on a controller without incident_from_input");
-  if (!std::isfinite(eta_i)) throw std::invalid_argument("wavemaker: incident_elevation_m must be finite");
-  incident_m_ = eta_i;
+void PistonController::set_target_elevation_m(double tau_m) {
+  if (!config_.target_from_input)
+    throw std::logic_error("wavemaker: set_target_elevation_m on a controller without target_from_input");
+  if (!std::isfinite(tau_m)) throw std::invalid_argument("wavemaker: target_elevation_m must be finite");
+  input_target_m_ = tau_m;
 }
 
 void PistonController::set_measured_elevation_m(double eta_m) {
@@ -112,7 +112,7 @@ void PistonController::do_step(double t, double h) {
     throw std::invalid_argument("wavemaker: do_step at t_s = " + std::to_string(t) + " but the controller is at " +
                                 std::to_string(time_s_));
   // Explicit coupling: the error of time t is held over the step.
-  held_target_m_ = signal_->at(t).elevation_at_gauge_m + 2.0 * incident_m_;
+  held_target_m_ = signal_->at(t).elevation_at_gauge_m + input_target_m_;
   held_error_m_ = held_target_m_ - measured_m_;
   const double t_end = t + h;
   solver_->advance(t, t_end, y_.data());
@@ -126,7 +126,7 @@ void PistonController::do_step(double t, double h) {
   rhs(t_end, y_.data(), dy);
   position_m_ = target.position_m + y_[static_cast<std::size_t>(nf_)];
   velocity_m_per_s_ = target.velocity_m_per_s + dy[nf_];
-  target_elevation_m_ = target.elevation_at_gauge_m + 2.0 * incident_m_;
+  target_elevation_m_ = target.elevation_at_gauge_m + input_target_m_;
   time_s_ = t_end;
   // Acceleration and stroke limits.
   apply_limits(h, target);
@@ -192,7 +192,7 @@ std::vector<std::byte> PistonController::get_state() const {
   put(out, time_s_);
   for (double v : y_) put(out, v);
   put(out, measured_m_);
-  put(out, incident_m_);
+  put(out, input_target_m_);
   put(out, held_error_m_);
   put(out, position_m_);
   put(out, velocity_m_per_s_);
@@ -233,7 +233,7 @@ void PistonController::set_state(std::span<const std::byte> in) {
   if (!in.empty()) throw std::invalid_argument("wavemaker: controller state bytes are longer than expected");
   time_s_ = t;
   std::copy(y.begin(), y.end(), y_.begin());
-  measured_m_ = meas; incident_m_ = incident; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
+  measured_m_ = meas; input_target_m_ = incident; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
   last_position_ = lp; last_velocity_ = lv;
   event_ = {ea != 0, es, eo};
   stroke_active_ = sa != 0; accel_active_ = aa != 0;

@@ -63,11 +63,12 @@ struct PistonControllerConfig {
   DriftConfig drift;             // drift_correction.hpp
   ControllerLimits limits;
   OdeSolverConfig solver;        // ode_integrator.hpp
-  // The hybrid fluid's inlet (linear_far_field.hpp, docs/theory.md section 8): the target elevation is
-  // twice the incident wave eta_I handed in by set_incident_elevation_m, e = 2 eta_I - eta_m, with no
-  // feed-forward motion (generation.signal must be "none"). An ideal absorber then sends eta_I on and
-  // absorbs what comes back; the filter's |R(kh)| is the error of both. Default false.
-  bool incident_from_input = false;
+  // The hybrid fluid's inlet (linear_far_field.hpp, docs/theory.md section 8): the target elevation at
+  // the gauge is an input (set_target_elevation_m), e = tau - eta_m, with no feed-forward motion
+  // (generation.signal must be "none"). With tau the far field's (2 eta_I at a gauge on the inlet) an
+  // ideal absorber sends eta_I on and absorbs what comes back; the filter's |R(kh)| is the error of
+  // both. Default false.
+  bool target_from_input = false;
 };
 
 // One episode of a limit biting (recorded once when it begins).
@@ -88,8 +89,9 @@ class PistonController {
 
   // Input: elevation measured at the gauge at the current time [m].
   void set_measured_elevation_m(double eta_m);
-  // Input (incident_from_input only, else std::logic_error): the incident wave at the current time [m].
-  void set_incident_elevation_m(double eta_i);
+  // Input (target_from_input only, else std::logic_error): the target elevation at the gauge at the
+  // current time [m].
+  void set_target_elevation_m(double tau_m);
   // Advance from t_s (must equal time_s() within 1e-9 s) to t_s + h_s, h_s > 0.
   void do_step(double t_s, double h_s);
 
@@ -146,7 +148,7 @@ class PistonController {
   // Dynamic state (serialised).
   double time_s_ = 0.0;
   double measured_m_ = 0.0;
-  double incident_m_ = 0.0;
+  double input_target_m_ = 0.0;
   double held_error_m_ = 0.0;
   double held_target_m_ = 0.0;   // set by every do_step before the solver uses it: not state
   double position_m_ = 0.0, velocity_m_per_s_ = 0.0, target_elevation_m_ = 0.0;

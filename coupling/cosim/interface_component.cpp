@@ -52,9 +52,10 @@ wavemaker::LinearFlume::State take_flume(std::span<const std::uint8_t>& in, int 
 
 wavemaker::PistonControllerConfig inlet_config(wavemaker::PistonControllerConfig c,
                                                const wavemaker::LinearFarFieldConfig& far) {
-  c.incident_from_input = true;
+  c.target_from_input = true;
   c.generation.signal = "none";
   c.depth_m = far.depth_m;
+  c.gauge_distance_m = far.inlet_gauge_distance_m;
   c.gravity_m_per_s2 = far.gravity_m_per_s2;
   return c;
 }
@@ -123,7 +124,7 @@ void InterfaceComponent::do_exit_initialisation() {
 void InterfaceComponent::do_do_step(TimePoint t, Duration h) {
   const double t_s = to_seconds(t), h_s = to_seconds(h);
   inlet_->set_measured_elevation_m(eta_inlet_m_);
-  inlet_->set_incident_elevation_m(far_.incident_elevation_m());
+  inlet_->set_target_elevation_m(far_.inlet_target_elevation_m());
   inlet_->do_step(t_s, h_s);
   const double inlet_u_end = inlet_->paddle_velocity_m_per_s();
   far_.step(0.5 * (u_start_m_s_ + u_end_m_s_), 0.5 * (inlet_u_start_m_s_ + inlet_u_end), h_s);

@@ -1,7 +1,7 @@
 #pragma once
 // The hybrid fluid's interface (docs/coupling.md, "Hybrid fluid"): the linear far field from the real
 // paddle to x_i (wavemaker/linear_far_field.hpp) and the near field's inlet, a virtual piston at x_i
-// whose absorbing controller (wavemaker::PistonController with incident_from_input) sends on the wave
+// whose absorbing controller (wavemaker::PistonController with target_from_input) sends on the wave
 // the far field brings and absorbs what the near field sends back. It stands between the real
 // paddle's controller and the near-field fluid: to the controller it is the fluid, to the near field
 // it is the controller.
@@ -9,7 +9,8 @@
 // Variables (value reference, causality, unit):
 //   paddle_x_m          1  input   m    real paddle displacement at the end of the step
 //   paddle_u_m_s        2  input   m/s  real paddle velocity at the end of the step
-//   eta_inlet_m         3  input   m    near-field elevation at the inlet's gauge, at the step's start
+//   eta_inlet_m         3  input   m    near-field elevation at the inlet's gauge (far_field.inlet_gauge_distance_m
+//                                       in front of it), at the step's start
 //   eta_paddle_gauge_m 10  output  m    far-field elevation at the real paddle's absorption gauge
 //   inlet_x_m          11  output  m    inlet piston displacement (positive into the near field)
 //   inlet_u_m_s        12  output  m/s  inlet piston velocity
@@ -42,7 +43,7 @@ struct InterfaceComponentConfig {
   double paddle_gauge_distance_m = 0.0;  // the real paddle's absorption gauge
   bool paddle_gauge_moves = true;
   std::vector<FarFieldProbe> probes;
-  wavemaker::PistonControllerConfig inlet;  // incident_from_input is set by the component
+  wavemaker::PistonControllerConfig inlet;  // target_from_input, depth and gauge distance set by the component
 };
 
 class InterfaceComponent final : public Component {

@@ -52,16 +52,18 @@ std::unique_ptr<ControllerComponent> paddle(const Wave& w) {
   return std::make_unique<ControllerComponent>(c);
 }
 
-wavemaker::PistonControllerConfig inlet_controller() {
+wavemaker::PistonControllerConfig inlet_controller(double gauge_distance_m = 0.0) {
   auto c = exported_controller_configuration();
-  c.gauge_distance_m = 0.0;
   c.absorption.rational_fit_order = 4;
+  c.absorption.compensate_gauge_distance = gauge_distance_m > 0.0;
   c.drift.method = "none";
   return c;
 }
 
-std::unique_ptr<LinearFlumeComponent> modal_flume(double length_m, std::vector<LinearFlumeProbe> probes, const Wave& w) {
+std::unique_ptr<LinearFlumeComponent> modal_flume(double length_m, std::vector<LinearFlumeProbe> probes, const Wave& w,
+                                                  double paddle_gauge_distance_m = 0.0) {
   LinearFlumeComponentConfig c;
+  c.paddle_gauge_distance_m = paddle_gauge_distance_m;
   c.flume = {depth_m, length_m, modes_for(length_m), g};
   c.probes = std::move(probes);
   c.max_step = to_duration(w.period_s / steps_per_period);
@@ -91,7 +93,7 @@ struct Crossing {
 
 // x_i = 3 m; probes 1.5 m before and 2 m after it; the whole flume long enough that its end's reflection
 // is not back at the near probe before the window ends.
-Crossing cross(const Wave& w) {
+Crossing cross(const Wave& w, double inlet_gauge_m) {
   const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0;
   const double start_s = 2.0 * w.period_s + x_near / w.cg + 3.0 * w.period_s;
   const double end_s = start_s + 6.0 * w.period_s;
@@ -107,16 +109,16 @@ Crossing cross(const Wave& w) {
 
   InterfaceComponentConfig ic;
   ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth, .valid_until_s = end_s + 1.0,
-                  .gravity_m_per_s2 = g};
+                  .inlet_gauge_distance_m = inlet_gauge_m, .gravity_m_per_s2 = g};
   ic.probes = {{"far", x_far}};
-  ic.inlet = inlet_controller();
+  ic.inlet = inlet_controller(inlet_gauge_m);
   auto interface = std::make_unique<InterfaceComponent>(ic);
   const double predicted =
       wavemaker::analytic_reflection(interface->inlet(), w.omega, w.period_s / steps_per_period);
   Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
   hybrid.add_component("controller", paddle(w));
   hybrid.add_component("interface", std::move(interface));
-  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w));
+  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w, inlet_gauge_m));
   hybrid.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
   hybrid.connect("controller.paddle_x_m", "interface.paddle_x_m");
   hybrid.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
@@ -152,16 +154,19 @@ Crossing cross(const Wave& w) {
 // wave within 0.5 % (the far field is exact; what is left is the least-squares fit over six periods and
 // the other frequencies of the ramp's transient); near-field error and the wave sent back within 0.6 %
 // (absolute) of |R|; and the amplitude criterion, the near-field height within 3 %.
+// With the gauge 0.04 m in front of the inlet (an SPH gauge keeps a few d0 off the moving wall), the
+// target tau = eta_F(x_i - x_g) - eta_Z(x_g) and the filter's gauge-distance compensation.
 TEST(HybridInterface, ALinearNearFieldReceivesTheWholeFlumesWaveUpToTheInletAbsorbersReflection) {
+  for (double x_g : {0.0, 0.04})
   for (double kh : {0.3, 0.5, 0.75, 1.0, 1.5, 2.0}) {
-    const Crossing c = cross(wave_of(kh));
-    std::printf("kh %.2f: incident error %.4f, near amplitude ratio %.4f, near error %.4f, sent back %.4f, "
+    const Crossing c = cross(wave_of(kh), x_g);
+    std::printf("x_g %.2f kh %.2f: incident error %.4f, near amplitude ratio %.4f, near error %.4f, sent back %.4f, "
                 "|R| %.4f\n",
-                kh, c.incident_error, c.near_ratio, c.near_error, c.far_returned, c.predicted);
-    EXPECT_LT(c.incident_error, 0.005) << "kh " << kh;
-    EXPECT_NEAR(c.near_error, c.predicted, 0.006) << "kh " << kh;
-    EXPECT_NEAR(c.far_returned, c.predicted, 0.006) << "kh " << kh;
-    EXPECT_NEAR(c.near_ratio, 1.0, 0.03) << "kh " << kh;
+                x_g, kh, c.incident_error, c.near_ratio, c.near_error, c.far_returned, c.predicted);
+    EXPECT_LT(c.incident_error, 0.005) << "kh " << kh << " x_g " << x_g;
+    EXPECT_NEAR(c.near_error, c.predicted, 0.006) << "kh " << kh << " x_g " << x_g;
+    EXPECT_NEAR(c.far_returned, c.predicted, 0.006) << "kh " << kh << " x_g " << x_g;
+    EXPECT_NEAR(c.near_ratio, 1.0, 0.03) << "kh " << kh << " x_g " << x_g;
   }
 }
 
