@@ -1,5 +1,6 @@
 #include "coupling/run/fluid_side.hpp"
 
+#include "coupling/cosim/interface_component.hpp"
 #include "coupling/cosim/linear_flume_component.hpp"
 #include "coupling/cosim/sph_fluid_component.hpp"
 #include "coupling/scene/scene_error.hpp"
@@ -175,11 +176,92 @@ class LinearSide final : public FluidSide {
   std::vector<cosim::ValueReference> references_;
 };
 
+// --- the hybrid fluid: the linear far field and the SPH near field ----------------------------
+
+class HybridSide final : public FluidSide {
+ public:
+  HybridSide(const scene::Scene& scene, int threads, const std::optional<FluidResume>& resume)
+      : near_(scene, threads, resume), request_(scene.hybrid) {
+    const scene::HybridRequest& h = scene.hybrid;
+    cosim::InterfaceComponentConfig c;
+    c.far_field = {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
+                   .valid_until_s = scene.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
+                   .gravity_m_per_s2 = scene.physics.gravity_m_s2};
+    for (const auto& p : h.far_probes) {
+      if (p.kind == "paddle_surface_elevation") {
+        c.paddle_gauge_distance_m = p.offset_m;
+        columns_.push_back({p.name + "_m", "eta_paddle_gauge_m"});
+      } else {
+        c.probes.push_back({p.name, p.x_m});
+        columns_.push_back({p.name + "_m", "eta_" + p.name + "_m"});
+      }
+    }
+    c.inlet.absorption = h.inlet.absorption;
+    c.inlet.drift = h.inlet.drift;
+    c.inlet.solver = h.inlet.solver;
+    try {
+      interface_ = std::make_unique<cosim::InterfaceComponent>(c);
+    } catch (const std::invalid_argument& e) {
+      throw scene::SceneError(scene.source_file, 0, "hybrid", e.what());
+    }
+    iface_ = interface_.get();
+    for (const auto& [column, output] : columns_) {
+      probe_signals_.push_back({column, "m"});
+      references_.push_back(iface_->description().variable(output).reference);
+    }
+    for (const auto& signal : near_.probe_signals()) probe_signals_.push_back(signal);
+    diagnostic_signals_ = near_.diagnostic_signals();
+    for (const char* name : {"eta_incident_m", "eta_returned_m"}) {
+      diagnostic_signals_.push_back({std::string("interface_") + name, "m"});
+      diagnostic_references_.push_back(iface_->description().variable(name).reference);
+    }
+  }
+
+  std::unique_ptr<cosim::Component> take_component() override { return near_.take_component(); }
+  std::unique_ptr<cosim::Component> take_interface() override { return std::move(interface_); }
+  std::string paddle_gauge_output() const override { return near_.paddle_gauge_output(); }
+  const std::vector<io::SignalSpec>& probe_signals() const override { return probe_signals_; }
+  void read_probes(std::span<double> row) const override {
+    iface_->get_real(references_, row.first(references_.size()));
+    near_.read_probes(row.subspan(references_.size()));
+  }
+  const std::vector<io::SignalSpec>& diagnostic_signals() const override { return diagnostic_signals_; }
+  void read_diagnostics(std::span<double> row) const override {
+    const std::size_t n = near_.diagnostic_signals().size();
+    near_.read_diagnostics(row.first(n));
+    iface_->get_real(diagnostic_references_, row.subspan(n));
+  }
+  void write_snapshot(coupling::SnapshotWriter& writer, double t_s) const override { near_.write_snapshot(writer, t_s); }
+  nlohmann::json write_last_good(const std::filesystem::path& dir) const override { return near_.write_last_good(dir); }
+  nlohmann::json describe() const override {
+    nlohmann::json j = near_.describe();
+    j["hybrid"] = {{"interface_x_m", request_.interface_x_m},
+                   {"far_depth_m", request_.far_depth_m},
+                   {"far_field_modes", iface_->far_field().far_field().mode_count()},
+                   {"face_model_modes", iface_->far_field().face_model().mode_count()},
+                   {"face_model_length_m", iface_->far_field().face_model().config().length_m},
+                   {"inlet_gauge_distance_m", request_.inlet_gauge_distance_m}};
+    return j;
+  }
+  std::size_t size() const override { return near_.size(); }
+  FluidStepWallTimes step_wall_times() const override { return near_.step_wall_times(); }
+
+ private:
+  SphSide near_;
+  scene::HybridRequest request_;
+  std::unique_ptr<cosim::InterfaceComponent> interface_;
+  const cosim::InterfaceComponent* iface_ = nullptr;
+  std::vector<std::pair<std::string, std::string>> columns_;  // far probe column, interface output
+  std::vector<io::SignalSpec> probe_signals_, diagnostic_signals_;
+  std::vector<cosim::ValueReference> references_, diagnostic_references_;
+};
+
 }  // namespace
 
 std::unique_ptr<FluidSide> make_fluid_side(const scene::Scene& scene, int threads,
                                            std::optional<FluidResume> resume) {
   if (scene.fluid == "linear") return std::make_unique<LinearSide>(scene);
+  if (scene.fluid == "hybrid") return std::make_unique<HybridSide>(scene, threads, resume);
   return std::make_unique<SphSide>(scene, threads, resume);
 }
 

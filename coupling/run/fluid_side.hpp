@@ -1,5 +1,5 @@
 #pragma once
-// The fluid of a run, whichever the scene chose (`fluid: sph` or `fluid: linear`): its
+// The fluid of a run, whichever the scene chose (`fluid: sph`, `linear` or `hybrid`): its
 // co-simulation component and what the run samples from it after each step (probe series,
 // diagnostics, particle snapshots). run_scene talks only to this interface.
 
@@ -32,7 +32,11 @@ class FluidSide {
 
   // The component, handed once to the master (this object keeps a view of it).
   virtual std::unique_ptr<cosim::Component> take_component() = 0;
-  // The output the controller's measured elevation comes from ("" when the fluid has none).
+  // The hybrid fluid's interface component (coupling/cosim/interface_component.hpp), handed once to
+  // the master to stand between the controller and the near field; null for every other fluid.
+  virtual std::unique_ptr<cosim::Component> take_interface() { return nullptr; }
+  // The output the controller's measured elevation comes from ("" when the fluid has none); for the
+  // hybrid fluid, the near field's inlet gauge (the interface's input).
   virtual std::string paddle_gauge_output() const = 0;
 
   virtual const std::vector<io::SignalSpec>& probe_signals() const = 0;

@@ -73,7 +73,7 @@ class CoupledRun {
         manifest_(std::move(manifest)), master_(master_options(scene)),
         checkpoint_clock_(scene.output.checkpoint_interval_s), resumed_(resume != nullptr) {
     threads_ = options.threads > 0                                  ? options.threads
-               : scene.fluid == "sph" && scene.physics.threads > 0 ? scene.physics.threads
+               : scene::uses_sph(scene) && scene.physics.threads > 0 ? scene.physics.threads
                                                                     : omp_get_max_threads();
     manifest_["threads"] = threads_;
     write_manifest(dir_, manifest_);
@@ -129,11 +129,25 @@ class CoupledRun {
     } else if (scene_.controller_fmu) {
       master_.add_component("controller", fmu::FmuComponent::load(scene_.controller_fmu->resolved_path));
     }
+    // The hybrid fluid: controller, interface (far field and inlet), near field, in that order.
+    std::unique_ptr<cosim::Component> interface = fluid_->take_interface();
+    const bool hybrid = interface != nullptr;
+    if (hybrid) master_.add_component("interface", std::move(interface));
     master_.add_component("fluid", fluid_->take_component());
-    if (!scene_.controller && !scene_.controller_fmu) return;
-    master_.connect("fluid." + fluid_->paddle_gauge_output(), "controller.eta_measured_m");
-    master_.connect("controller.paddle_x_m", "fluid.paddle_x_m");
-    master_.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+    if (hybrid) {
+      master_.connect("fluid." + fluid_->paddle_gauge_output(), "interface.eta_inlet_m");
+      master_.connect("interface.inlet_x_m", "fluid.paddle_x_m");
+      master_.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+    }
+    const bool controlled = scene_.controller || scene_.controller_fmu;
+    if (controlled) {
+      const std::string paddle = hybrid ? "interface" : "fluid";
+      master_.connect(hybrid ? "interface.eta_paddle_gauge_m" : "fluid." + fluid_->paddle_gauge_output(),
+                      "controller.eta_measured_m");
+      master_.connect("controller.paddle_x_m", paddle + ".paddle_x_m");
+      master_.connect("controller.paddle_u_m_s", paddle + ".paddle_u_m_s");
+    }
+    if (!controlled && !hybrid) return;
     auto exchange = open_series(dir_, "exchange", master_.exchanged_signals(), meta ? &meta->at("series") : nullptr);
     exchange_ = exchange.get();
     master_.add_recorder(std::move(exchange),

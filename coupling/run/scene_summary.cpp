@@ -1,8 +1,11 @@
 #include "coupling/run/scene_summary.hpp"
 
+#include "coupling/scene/hybrid_cut.hpp"
 #include "sph/core/rate_evaluation.hpp"
 #include "sph/fluid.hpp"
+#include "sph/setup/particle_estimate.hpp"
 #include "wavemaker/absorption_experiment.hpp"
+#include "wavemaker/linear_far_field.hpp"
 
 #include <fmt/format.h>
 
@@ -73,6 +76,18 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
     }
   }
   s.estimated_wall_s = particles > 0.0 ? s.estimated_steps * particles / s.assumed_particle_steps_per_s : 0.0;
+  if (scene.fluid == "hybrid") {
+    const scene::Scene whole = scene::whole_flume_scene(scene);
+    s.whole_flume_particles = sph::estimate_particles(whole.geometry, whole.d0_m, whole.physics).total();
+    const wavemaker::LinearFarField far({.depth_m = scene.hybrid.far_depth_m,
+                                         .interface_x_m = scene.hybrid.interface_x_m,
+                                         .modes_per_depth = scene.hybrid.modes_per_depth,
+                                         .valid_until_s = scene.end_time_s,
+                                         .inlet_gauge_distance_m = scene.hybrid.inlet_gauge_distance_m,
+                                         .gravity_m_per_s2 = scene.physics.gravity_m_s2});
+    s.far_field_modes = far.far_field().mode_count();
+    s.face_model_modes = far.face_model().mode_count();
+  }
   return s;
 }
 
@@ -125,6 +140,19 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
   const std::size_t total = s.fluid_particles + s.wall_particles + s.paddle_particles;
   out += fmt::format("particles:      {} fluid, {} wall, {} paddle ({} in all)\n", s.fluid_particles,
                      s.wall_particles, s.paddle_particles, total);
+  if (scene.fluid == "hybrid") {
+    const auto& h = scene.hybrid;
+    out += fmt::format("hybrid:         linear far field from the paddle to x_i = {:g} m (depth {:g} m, {} modes, face "
+                       "model {} modes), SPH behind the inlet at x = {:g} m\n",
+                       h.interface_x_m, h.far_depth_m, s.far_field_modes, s.face_model_modes,
+                       scene.geometry.paddle.rest_x_m);
+    out += fmt::format("                the whole flume in SPH: about {:.0f} particles; the hybrid saves about {:.0f} "
+                       "({:.2f} times fewer)\n",
+                       s.whole_flume_particles, s.whole_flume_particles - static_cast<double>(total),
+                       total ? s.whole_flume_particles / static_cast<double>(total) : 0.0);
+    out += fmt::format("far probes:     {}\n", h.far_probes.size());
+    for (const auto& p : h.far_probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
+  }
   out += fmt::format("memory:         {:.1f} MB ({:.0f} bytes per particle)\n",
                      static_cast<double>(s.memory_bytes) / 1e6,
                      total ? static_cast<double>(s.memory_bytes) / static_cast<double>(total) : 0.0);

@@ -32,7 +32,7 @@ MemoryLimit memory_limit(double max_memory_bytes) {
 }
 
 void check_scene_fits(const Scene& scene, const MemoryLimit& limit) {
-  if (scene.fluid != "sph") return;
+  if (!uses_sph(scene)) return;
   sph::ParticleEstimate e;
   try {
     e = sph::estimate_particles(scene.geometry, scene.d0_m, scene.physics);

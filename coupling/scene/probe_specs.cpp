@@ -22,6 +22,7 @@ sph::ProbeSpec to_spec(const ProbeRequest& p, const Scene& s) {
 }  // namespace
 
 double still_water_depth_m(const Scene& scene) {
+  if (scene.fluid == "hybrid") return scene.hybrid.far_depth_m;
   return scene.fluid == "linear" ? scene.linear.depth_m : scene.physics.eos.depth_ref_m;
 }
 

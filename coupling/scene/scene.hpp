@@ -56,6 +56,27 @@ struct LinearFlumeRequest {
   bool paddle_gauge_moves = true; // the absorption gauge rides with the paddle
 };
 
+// The hybrid fluid (docs/coupling.md, Hybrid fluid; coupling/cosim/interface_component.hpp): the modal
+// linear far field from the paddle to the interface, SPH from there on behind a virtual piston, the
+// inlet, whose absorber the scene configures here.
+struct HybridInletRequest {
+  wavemaker::AbsorptionConfig absorption{.filter = "rational_fit", .rational_fit_order = 4,
+                                         .compensate_gauge_distance = true};
+  wavemaker::DriftConfig drift;
+  wavemaker::OdeSolverConfig solver;
+};
+
+struct HybridRequest {
+  double interface_x_m = 0.0;            // from the paddle's rest position; the loader rounds it to whole d0
+  double modes_per_depth = 80.0;         // kappa_max d of the far field
+  double inlet_gauge_distance_m = 0.0;   // 0: the paddle's absorption gauge offset (the loader fills it in)
+  HybridInletRequest inlet;
+  // Filled in by the loader (the cut, coupling/scene/hybrid_cut.cpp):
+  double far_depth_m = 0.0;              // still water over the flat bed from the paddle to the interface
+  std::vector<ProbeRequest> far_probes;  // the far field's elevation probes (the paddle's gauge first)
+  sph::Geometry whole_geometry;          // the flume as the scene draws it (flume check's comparison)
+};
+
 // A controller from an FMI 2.0 co-simulation FMU instead of the built-in one. The FMU must have the
 // built-in controller's variables: input eta_measured_m, outputs paddle_x_m and paddle_u_m_s [m, m/s].
 struct ControllerFmuRequest {
@@ -68,8 +89,9 @@ struct Scene {
   std::string name;
   std::string description;
   double end_time_s = 0.0;
-  std::string fluid;           // sph | linear
+  std::string fluid;           // sph | linear | hybrid
   LinearFlumeRequest linear;   // fluid == linear only
+  HybridRequest hybrid;        // fluid == hybrid only; geometry and probes are then the near field's
   double d0_m = 0.0;
   int d0_line = 0;             // where d0_m stands in the file (errors about the particle count)
   std::string source_text;     // the scene's text as loaded (the run's copy, scene.yaml, is this)
@@ -117,7 +139,11 @@ std::string resolved_scene_yaml(const ResolvedValue& resolved);
 Scene load_scene_text_with_monitors(const std::string& yaml_text, const std::string& file_label,
                                     const std::vector<std::pair<std::string, std::string>>& overrides);
 
-// The scene's still-water depth at the paddle: linear.depth_m for the linear fluid, the depth of the
+// Whether the scene runs SPH (fluid sph, or hybrid's near field).
+inline bool uses_sph(const Scene& scene) { return scene.fluid == "sph" || scene.fluid == "hybrid"; }
+
+// The scene's still-water depth at the paddle: linear.depth_m for the linear fluid, hybrid.far_depth_m
+// for the hybrid fluid, the depth of the
 // speed of sound (physics.equation_of_state.depth_ref_m, by default the still-water depth above the
 // lowest fill vertex) for SPH. The controller's default depth and `flume reflection`'s.
 double still_water_depth_m(const Scene& scene);

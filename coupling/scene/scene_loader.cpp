@@ -3,6 +3,7 @@
 #include "coupling/fmu/fmu_component.hpp"
 #include "sph/probes/probe.hpp"
 #include "coupling/scene/scene_schema.hpp"
+#include "coupling/scene/hybrid_cut.hpp"
 #include "sph/setup/particle_estimate.hpp"
 #include "wavemaker/linear_wave_theory.hpp"
 
@@ -40,7 +41,8 @@ double default_depth_ref(const SceneInput& in) {
 // have. `key` names the controller section in the error.
 const ProbeRequest& absorption_gauge(const Scene& s, const LoadContext& ctx, const YAML::Node& node,
                                      const std::string& key) {
-  const ProbeRequest* gauge = find_absorption_gauge(s.probes);
+  // The hybrid fluid's absorption gauge is the far field's (the first of hybrid.far_probes, cut_for_hybrid).
+  const ProbeRequest* gauge = find_absorption_gauge(s.fluid == "hybrid" ? s.hybrid.far_probes : s.probes);
   if (!gauge) fail_at(ctx, node, key, "a controller needs a paddle_surface_elevation probe (its absorption gauge)");
   return *gauge;
 }
@@ -49,7 +51,7 @@ const ProbeRequest& absorption_gauge(const Scene& s, const LoadContext& ctx, con
 // validation (the PistonController constructor) must pass, and the generated wave must fit the stroke.
 void check_controller(wavemaker::PistonControllerConfig& c, const Scene& s, const LoadContext& ctx,
                       const YAML::Node& node) {
-  if (s.fluid == "sph" && !s.geometry.paddle.present)
+  if (uses_sph(s) && !s.geometry.paddle.present)
     fail_at(ctx, node, "controller", "a controller needs a geometry.paddle to drive");
   // The gauge sits at the distance in front of the paddle the controller assumes for its target.
   const ProbeRequest* gauge = &absorption_gauge(s, ctx, node, "controller");
@@ -99,7 +101,7 @@ void check_controller_fmu(ControllerFmuRequest& r, const Scene& s, const LoadCon
 
 Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
   const std::string& file = ctx.file;
-  if (in.fluid == "sph" && in.physics.eos.depth_ref_m == 0.0) {
+  if ((in.fluid == "sph" || in.fluid == "hybrid") && in.physics.eos.depth_ref_m == 0.0) {
     in.physics.eos.depth_ref_m = default_depth_ref(in);
     if (!(in.physics.eos.depth_ref_m > 0.0))
       fail_at(ctx, root["still_water_level_m"], "still_water_level_m",
@@ -113,6 +115,7 @@ Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
   s.end_time_s = in.end_time_s;
   s.fluid = std::move(in.fluid);
   s.linear = in.linear;
+  s.hybrid = in.hybrid;
   s.d0_m = in.d0_m;
   s.d0_line = line_of(root["d0_m"]);
   s.still_water_level_m = in.still_water_level_m;
@@ -129,7 +132,7 @@ Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
   s.probes = std::move(in.probes);
   s.output = in.output;
   s.coupling = in.coupling;
-  if (s.fluid == "sph") {
+  if (uses_sph(s)) {
     // The probe checks that need no fluid, here, so that `flume check` refuses what `flume run` would.
     const std::vector<sph::ProbeSpec> specs = probe_specs(s);
     for (std::size_t i = 0; i < specs.size(); ++i) {
@@ -140,6 +143,9 @@ Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
       }
     }
   }
+  // After the probe checks (they name the probes as the scene lists them): the near field's probes
+  // then begin with the inlet's gauge.
+  if (s.fluid == "hybrid") cut_for_hybrid(s, ctx, root);
   if (in.controller && in.controller_fmu)
     fail_at(ctx, root["controller_fmu"], "controller_fmu",
                      "expected either controller or controller_fmu, not both");

@@ -281,6 +281,81 @@ Section<ProbeRequest> probe_section() {
 }
 
 
+Section<wavemaker::AbsorptionConfig> absorption_section(const wavemaker::AbsorptionConfig& defaults) {
+  return Section<wavemaker::AbsorptionConfig>("absorption", "Active absorption: U = U_target - G (eta_m - eta_t) (docs/theory.md section 2).")
+          .selector("filter", &wavemaker::AbsorptionConfig::filter,
+                    to_strings(wavemaker::known_absorption_filters()), "rational_fit",
+                    "none; shallow_water_gain: G = sqrt(g/h) (seed, DualSPHysics); rational_fit: "
+                    "causal fit of the ideal gain; user_rational: your N(s~)/D(s~)")
+          .integer("rational_fit_order", &wavemaker::AbsorptionConfig::rational_fit_order, defaults.rational_fit_order,
+                   Bounds::closed(1, 4),
+                   "order of the fitted filter: 1 (max |R| 6.5 % for kh <= 2), 2 (4.4 %) or 4 (2.7 %)",
+                   {"rational_fit"})
+          .reals("user_numerator", &wavemaker::AbsorptionConfig::user_numerator,
+                 "N(s~) coefficients, ascending powers of s~ = s sqrt(h/g)", {"user_rational"})
+          .reals("user_denominator", &wavemaker::AbsorptionConfig::user_denominator,
+                 "D(s~) coefficients, ascending powers", {"user_rational"})
+          .flag("compensate_gauge_distance", &wavemaker::AbsorptionConfig::compensate_gauge_distance,
+                defaults.compensate_gauge_distance, "append a first-order Pade delay compensation of the gauge distance",
+                {"shallow_water_gain", "rational_fit", "user_rational"})
+          .real("mean_level_period_s", &wavemaker::AbsorptionConfig::mean_level_period_s, "s", 0.0,
+                Bounds::non_negative(),
+                "second-order mean-level compensation: design period whose wavenumber k sets the "
+                "estimate b = 2k coth(2kh) <eta_t (eta_m - eta_t)> taken off the gauge "
+                "(docs/wavemaker.md section 3, Mean-level compensation); 0 = off",
+                {"shallow_water_gain", "rational_fit", "user_rational"})
+          .real("mean_level_time_constant_s", &wavemaker::AbsorptionConfig::mean_level_time_constant_s, "s",
+                std::numeric_limits<double>::quiet_NaN(), kControllerTime,
+                "time constant of the estimate's low-pass (default mean_level_period_s / 2)",
+                {"shallow_water_gain", "rational_fit", "user_rational"});
+}
+
+Section<wavemaker::DriftConfig> drift_section() {
+  return Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (docs/theory.md section 3).")
+          .selector("method", &wavemaker::DriftConfig::method,
+                    to_strings(wavemaker::known_drift_corrections()), "pi_position_loop",
+                    "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
+                    "X' = U - X/tau; event_return: ease back past a threshold; none")
+          .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s",
+                wavemaker::DriftConfig{}.corner_period_s, kControllerTime,
+                "2 pi / omega_c; a 1 mm gauge bias moves the paddle's mean up to 0.0726 sqrt(g/h) T_c mm (16 mm "
+                "at h = 0.5 m for 50 s); a slower corner absorbs long waves better (docs/theory.md section 3)",
+                {"pi_position_loop"})
+          .real("damping_ratio", &wavemaker::DriftConfig::damping_ratio, "", 0.70710678118654752,
+                Bounds::open_closed(0.0, 2.0), "zeta", {"pi_position_loop"})
+          .real("time_constant_s", &wavemaker::DriftConfig::time_constant_s, "s", 30.0,
+                kControllerTime, "tau_d", {"leaky_integrator"})
+          .real("return_threshold_m", &wavemaker::DriftConfig::return_threshold_m, "m", 0.05,
+                Bounds::positive(), "|X_c| that starts a return", {"event_return"})
+          .real("return_duration_s", &wavemaker::DriftConfig::return_duration_s, "s", 2.0,
+                kControllerTime, "duration of the return ramp", {"event_return"})
+          .real("fold_period_s", &wavemaker::DriftConfig::fold_period_s, "s", 0.0, Bounds::non_negative(),
+                "design period at which the absorption filter undoes the loop's gain and phase lead "
+                "(docs/theory.md section 3: fold it into the filter design), so a faster corner costs no "
+                "reflection there; 0 = off",
+                {"pi_position_loop", "leaky_integrator"});
+}
+
+Section<wavemaker::OdeSolverConfig> solver_section() {
+  return Section<wavemaker::OdeSolverConfig>("solver", "The SUNDIALS integrator of the controller states.")
+          .selector("method", &wavemaker::OdeSolverConfig::method,
+                    to_strings(wavemaker::known_ode_solvers()), "cvode",
+                    "cvode: Adams-Moulton; arkode_explicit: embedded Runge-Kutta")
+          .real("relative_tolerance", &wavemaker::OdeSolverConfig::relative_tolerance, "", 1e-8,
+                Bounds::open_closed(0.0, 1e-2), "relative tolerance")
+          .real("absolute_tolerance", &wavemaker::OdeSolverConfig::absolute_tolerance, "m", 1e-12,
+                Bounds::positive(), "absolute tolerance on every state")
+          .integer("max_internal_steps", &wavemaker::OdeSolverConfig::max_internal_steps, 100000L,
+                   Bounds::closed(1, 1e9), "internal steps allowed per communication step")
+          .integer("cvode_max_order", &wavemaker::OdeSolverConfig::cvode_max_order, 0, Bounds::closed(0, 12),
+                   "largest Adams order CVODE may use (0: its default, 12)", {"cvode"})
+          .real("initial_step_fraction", &wavemaker::OdeSolverConfig::initial_step_fraction, "", -1.0,
+                Bounds::closed(-1.0, 1.0),
+                "first internal step after each re-initialisation, as a fraction of the communication "
+                "step (negative: the method's default, CVODE 1e-4, ARKODE 0.3; 0: the solver's own "
+                "estimate, which costs right-hand-side evaluations)");
+}
+
 Section<wavemaker::PistonControllerConfig> controller_section() {
   using wavemaker::PistonControllerConfig;
   const std::vector<std::string> regular{"regular", "regular_second_order"};
@@ -320,57 +395,6 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
                    Bounds::closed(0, 2e9), "seed of the random phases", spectral)
           .text("file_path", &wavemaker::GenerationConfig::file_path, std::nullopt,
                 "CSV of the paddle motion (header, then t_s,x_m rows)", {"from_file"});
-  auto absorption =
-      Section<wavemaker::AbsorptionConfig>("absorption", "Active absorption: U = U_target - G (eta_m - eta_t) (docs/theory.md section 2).")
-          .selector("filter", &wavemaker::AbsorptionConfig::filter,
-                    to_strings(wavemaker::known_absorption_filters()), "rational_fit",
-                    "none; shallow_water_gain: G = sqrt(g/h) (seed, DualSPHysics); rational_fit: "
-                    "causal fit of the ideal gain; user_rational: your N(s~)/D(s~)")
-          .integer("rational_fit_order", &wavemaker::AbsorptionConfig::rational_fit_order, 1,
-                   Bounds::closed(1, 4),
-                   "order of the fitted filter: 1 (max |R| 6.5 % for kh <= 2), 2 (4.4 %) or 4 (2.7 %)",
-                   {"rational_fit"})
-          .reals("user_numerator", &wavemaker::AbsorptionConfig::user_numerator,
-                 "N(s~) coefficients, ascending powers of s~ = s sqrt(h/g)", {"user_rational"})
-          .reals("user_denominator", &wavemaker::AbsorptionConfig::user_denominator,
-                 "D(s~) coefficients, ascending powers", {"user_rational"})
-          .flag("compensate_gauge_distance", &wavemaker::AbsorptionConfig::compensate_gauge_distance,
-                false, "append a first-order Pade delay compensation of the gauge distance",
-                {"shallow_water_gain", "rational_fit", "user_rational"})
-          .real("mean_level_period_s", &wavemaker::AbsorptionConfig::mean_level_period_s, "s", 0.0,
-                Bounds::non_negative(),
-                "second-order mean-level compensation: design period whose wavenumber k sets the "
-                "estimate b = 2k coth(2kh) <eta_t (eta_m - eta_t)> taken off the gauge "
-                "(docs/wavemaker.md section 3, Mean-level compensation); 0 = off",
-                {"shallow_water_gain", "rational_fit", "user_rational"})
-          .real("mean_level_time_constant_s", &wavemaker::AbsorptionConfig::mean_level_time_constant_s, "s",
-                std::numeric_limits<double>::quiet_NaN(), kControllerTime,
-                "time constant of the estimate's low-pass (default mean_level_period_s / 2)",
-                {"shallow_water_gain", "rational_fit", "user_rational"});
-  auto drift =
-      Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (docs/theory.md section 3).")
-          .selector("method", &wavemaker::DriftConfig::method,
-                    to_strings(wavemaker::known_drift_corrections()), "pi_position_loop",
-                    "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
-                    "X' = U - X/tau; event_return: ease back past a threshold; none")
-          .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s",
-                wavemaker::DriftConfig{}.corner_period_s, kControllerTime,
-                "2 pi / omega_c; a 1 mm gauge bias moves the paddle's mean up to 0.0726 sqrt(g/h) T_c mm (16 mm "
-                "at h = 0.5 m for 50 s); a slower corner absorbs long waves better (docs/theory.md section 3)",
-                {"pi_position_loop"})
-          .real("damping_ratio", &wavemaker::DriftConfig::damping_ratio, "", 0.70710678118654752,
-                Bounds::open_closed(0.0, 2.0), "zeta", {"pi_position_loop"})
-          .real("time_constant_s", &wavemaker::DriftConfig::time_constant_s, "s", 30.0,
-                kControllerTime, "tau_d", {"leaky_integrator"})
-          .real("return_threshold_m", &wavemaker::DriftConfig::return_threshold_m, "m", 0.05,
-                Bounds::positive(), "|X_c| that starts a return", {"event_return"})
-          .real("return_duration_s", &wavemaker::DriftConfig::return_duration_s, "s", 2.0,
-                kControllerTime, "duration of the return ramp", {"event_return"})
-          .real("fold_period_s", &wavemaker::DriftConfig::fold_period_s, "s", 0.0, Bounds::non_negative(),
-                "design period at which the absorption filter undoes the loop's gain and phase lead "
-                "(docs/theory.md section 3: fold it into the filter design), so a faster corner costs no "
-                "reflection there; 0 = off",
-                {"pi_position_loop", "leaky_integrator"});
   auto limits =
       Section<wavemaker::ControllerLimits>("limits", "Machine limits; a warning is recorded when one bites.")
           .real("max_displacement_m", &wavemaker::ControllerLimits::max_displacement_m, "m",
@@ -379,34 +403,39 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
           .real("max_acceleration_m_s2", &wavemaker::ControllerLimits::max_acceleration_m_per_s2,
                 "m/s^2", std::numeric_limits<double>::infinity(), Bounds::positive(),
                 "largest |dU/dt|");
-  auto solver =
-      Section<wavemaker::OdeSolverConfig>("solver", "The SUNDIALS integrator of the controller states.")
-          .selector("method", &wavemaker::OdeSolverConfig::method,
-                    to_strings(wavemaker::known_ode_solvers()), "cvode",
-                    "cvode: Adams-Moulton; arkode_explicit: embedded Runge-Kutta")
-          .real("relative_tolerance", &wavemaker::OdeSolverConfig::relative_tolerance, "", 1e-8,
-                Bounds::open_closed(0.0, 1e-2), "relative tolerance")
-          .real("absolute_tolerance", &wavemaker::OdeSolverConfig::absolute_tolerance, "m", 1e-12,
-                Bounds::positive(), "absolute tolerance on every state")
-          .integer("max_internal_steps", &wavemaker::OdeSolverConfig::max_internal_steps, 100000L,
-                   Bounds::closed(1, 1e9), "internal steps allowed per communication step")
-          .integer("cvode_max_order", &wavemaker::OdeSolverConfig::cvode_max_order, 0, Bounds::closed(0, 12),
-                   "largest Adams order CVODE may use (0: its default, 12)", {"cvode"})
-          .real("initial_step_fraction", &wavemaker::OdeSolverConfig::initial_step_fraction, "", -1.0,
-                Bounds::closed(-1.0, 1.0),
-                "first internal step after each re-initialisation, as a fraction of the communication "
-                "step (negative: the method's default, CVODE 1e-4, ARKODE 0.3; 0: the solver's own "
-                "estimate, which costs right-hand-side evaluations)");
   return Section<PistonControllerConfig>("controller", "The piston controller (wavemaker/piston_controller.hpp).")
       .real("depth_m", &PistonControllerConfig::depth_m, "m", 0.0, Bounds::non_negative(),
             "still-water depth at the paddle; 0: physics.equation_of_state.depth_ref_m")
       .real("gauge_distance_m", &PistonControllerConfig::gauge_distance_m, "m", 0.0,
             Bounds::non_negative(), "distance of the absorption gauge in front of the paddle")
       .section("generation", &PistonControllerConfig::generation, generation, true)
-      .section("absorption", &PistonControllerConfig::absorption, absorption, false)
-      .section("drift", &PistonControllerConfig::drift, drift, false)
+      .section("absorption", &PistonControllerConfig::absorption, absorption_section({}), false)
+      .section("drift", &PistonControllerConfig::drift, drift_section(), false)
       .section("limits", &PistonControllerConfig::limits, limits, false)
-      .section("solver", &PistonControllerConfig::solver, solver, false);
+      .section("solver", &PistonControllerConfig::solver, solver_section(), false);
+}
+
+Section<HybridRequest> hybrid_section() {
+  auto inlet = Section<HybridInletRequest>(
+                   "inlet", "The near field's inlet: a virtual piston at the interface whose absorber passes the far "
+                            "field's wave on and absorbs what the near field sends back (docs/theory.md section 8).")
+                   .section("absorption", &HybridInletRequest::absorption, absorption_section(HybridInletRequest{}.absorption),
+                            false)
+                   .section("drift", &HybridInletRequest::drift, drift_section(), false)
+                   .section("solver", &HybridInletRequest::solver, solver_section(), false);
+  return Section<HybridRequest>("hybrid",
+                                "The hybrid fluid (docs/coupling.md, Hybrid fluid): the modal linear flume from the paddle "
+                                "to the interface, SPH from there on. The geometry is the whole flume; flume cuts it at the "
+                                "interface, and the bed must be flat from the paddle to there.")
+      .real("interface_x_m", &HybridRequest::interface_x_m, "m", std::nullopt, Bounds::positive(),
+            "the interface's distance from the paddle's rest position, rounded to a whole number of d0 (the "
+            "near field keeps the whole flume's particle lattice)")
+      .real("modes_per_depth", &HybridRequest::modes_per_depth, "", 80.0, Bounds::at_least(10.0),
+            "kappa_max d of the far field's modal flumes (80 resolves the near field at a piston face)")
+      .real("inlet_gauge_distance_m", &HybridRequest::inlet_gauge_distance_m, "m", 0.0, Bounds::non_negative(),
+            "the inlet absorber's gauge in front of the inlet, in the SPH; 0: the offset of the paddle's "
+            "absorption gauge (the paddle_surface_elevation probe)")
+      .section("inlet", &HybridRequest::inlet, inlet, false);
 }
 
 Section<CouplingRequest> coupling_section() {
@@ -611,17 +640,19 @@ Section<SceneInput> make_scene_schema() {
       .prose("description", &SceneInput::description, "", "what the scene shows")
       .real("end_time_s", &SceneInput::end_time_s, "s", std::nullopt, Bounds::open_closed(0.0, cosim::max_scene_time_s),
             "simulated time")
-      .selector("fluid", &SceneInput::fluid, {"sph", "linear"}, "sph",
-                "the fluid component: sph (the SPH solver) or linear (the modal linear flume "
-                "surrogate, docs/theory.md section 4: controller designs in seconds)")
+      .selector("fluid", &SceneInput::fluid, {"sph", "linear", "hybrid"}, "sph",
+                "the fluid component: sph (the SPH solver), linear (the modal linear flume "
+                "surrogate, docs/theory.md section 4: controller designs in seconds) or hybrid (the "
+                "linear flume from the paddle to hybrid.interface_x_m, SPH from there on)")
       .real("d0_m", &SceneInput::d0_m, "m", std::nullopt, Bounds::positive(),
-            "initial particle spacing (resolution)", {"sph"})
+            "initial particle spacing (resolution)", {"sph", "hybrid"})
       .real("still_water_level_m", &SceneInput::still_water_level_m, "m", std::nullopt,
-            Bounds::none(), "z of the still water surface", {"sph"})
-      .section("domain", &SceneInput::domain, domain_section(), true, {"sph"})
-      .section("geometry", &SceneInput::geometry, geometry_section(), true, {"sph"})
-      .section("physics", &SceneInput::physics, physics_section(), false, {"sph"})
+            Bounds::none(), "z of the still water surface", {"sph", "hybrid"})
+      .section("domain", &SceneInput::domain, domain_section(), true, {"sph", "hybrid"})
+      .section("geometry", &SceneInput::geometry, geometry_section(), true, {"sph", "hybrid"})
+      .section("physics", &SceneInput::physics, physics_section(), false, {"sph", "hybrid"})
       .section("linear_flume", &SceneInput::linear, linear_flume_section(), true, {"linear"})
+      .section("hybrid", &SceneInput::hybrid, hybrid_section(), true, {"hybrid"})
       .list("probes", &SceneInput::probes, probe_section(), 0, "probes")
       .section("output", &SceneInput::output, output_section(), false)
       .optional_section("controller", &SceneInput::controller, controller_section(),

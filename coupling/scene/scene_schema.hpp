@@ -24,6 +24,7 @@ struct SceneInput {
   sph::Domain domain;
   GeometryInput geometry;
   LinearFlumeRequest linear;
+  HybridRequest hybrid;
   sph::PhysicsConfig physics;
   std::vector<ProbeRequest> probes;
   OutputRequest output;

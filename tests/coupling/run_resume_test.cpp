@@ -130,6 +130,32 @@ TEST(RunResume, StoppedTwiceAndResumedOnTwoThreadsIsBitIdenticalToAStraightRun) 
   expect_identical_outputs(root / "straight", out);
 }
 
+// The hybrid fluid (the tiny flume cut at 0.5 m): the interface's far field, face model and inlet
+// controller are in the checkpoint, and the resumed run writes the straight run's every byte.
+TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
+  const fs::path root = fresh_dir("hybrid");
+  std::string text = read_bytes(paddle_flume_scene(root, 0.3, 0.04));
+  text = std::regex_replace(text, std::regex("\nd0_m:"), "\nfluid: hybrid\nhybrid: {interface_x_m: 0.5}\nd0_m:");
+  text = std::regex_replace(text, std::regex("  - \\{name: p_bottom.*\n"), "");
+  std::ofstream(root / "scene.yaml") << text;
+  const scene::Scene scene = scene::load_scene((root / "scene.yaml").string());
+  ASSERT_EQ(scene.fluid, "hybrid");
+  const RunResult straight = run_scene(scene, {.out_dir = root / "straight", .threads = 1, .quiet = true});
+  ASSERT_EQ(straight.status, RunStatus::completed);
+  const fs::path out = root / "chopped";
+  const RunResult first = run_scene(scene, {.out_dir = out, .threads = 2, .quiet = true, .stop_after_steps = 300});
+  EXPECT_EQ(first.status, RunStatus::stopped);
+  const RunResult last = resume_run({.out_dir = out, .threads = 2, .quiet = true});
+  EXPECT_EQ(last.status, RunStatus::completed);
+  EXPECT_EQ(last.steps, straight.steps);
+  expect_identical_outputs(root / "straight", out);
+  // The far field's probe and the interface's signals are in the series.
+  const std::string probes = read_bytes(out / "probes.csv");
+  EXPECT_EQ(probes.substr(0, probes.find('\n')), "t_s,eta_paddle_m,inlet_gauge_m,G1_m");  // far field, then near
+  const std::string exchange = read_bytes(out / "exchange.csv");
+  EXPECT_NE(exchange.find("interface.inlet_x_m"), std::string::npos);
+}
+
 // A scene with physics.settle_s: the resume restores the settled state from the checkpoint and takes
 // the paddle gauge's tare from the manifest instead of settling again (the Fluid constructor would
 // step the whole settle once more), and still matches the straight run bit for bit.

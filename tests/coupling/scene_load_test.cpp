@@ -113,6 +113,37 @@ TEST(SceneLoad, SchemaControllerDefaultsAreThePistonControllerConfigDefaults) {
   EXPECT_EQ(g.file_path, w.file_path);
 }
 
+// fluid: hybrid cuts the whole flume at the interface (coupling/scene/hybrid_cut.hpp): the paddle moves
+// there, the water and walls keep what lies behind it, the lattice stays the whole flume's, and the
+// gauges in front of it become the far field's (x from the paddle).
+TEST(SceneLoad, HybridSceneIsTheWholeFlumeCutAtTheInterface) {
+  const Scene s = load_scene(kCases + "/semi_infinite_flume/sph_hybrid.yaml", {{"hybrid.interface_x_m", "1.8042"}});
+  ASSERT_EQ(s.fluid, "hybrid");
+  EXPECT_DOUBLE_EQ(s.hybrid.interface_x_m, 1.8);  // whole d0 (0.01 m)
+  EXPECT_DOUBLE_EQ(s.hybrid.far_depth_m, 0.325);
+  EXPECT_DOUBLE_EQ(s.geometry.paddle.rest_x_m, 1.8);
+  EXPECT_DOUBLE_EQ(s.hybrid.whole_geometry.paddle.rest_x_m, 0.0);
+  ASSERT_TRUE(s.geometry.lattice_origin_m);
+  EXPECT_EQ(*s.geometry.lattice_origin_m, sph::Vec2(0.0, 0.0));
+  EXPECT_DOUBLE_EQ(s.geometry.domain.x_min_m, -0.3 + 1.8);
+  ASSERT_EQ(s.geometry.walls.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.geometry.walls[0].points.front().x(), 1.8 - 0.25);  // as far behind as the whole flume
+  EXPECT_DOUBLE_EQ(s.geometry.walls[0].points.back().x(), 5.865);
+  ASSERT_EQ(s.geometry.fills.size(), 1u);
+  for (const auto& p : s.geometry.fills[0].polygon) EXPECT_GE(p.x(), 1.8);
+  ASSERT_EQ(s.hybrid.far_probes.size(), 2u);
+  EXPECT_EQ(s.hybrid.far_probes[0].name, "eta_paddle");
+  EXPECT_EQ(s.hybrid.far_probes[1].name, "F1");
+  EXPECT_DOUBLE_EQ(s.hybrid.far_probes[1].x_m, 1.0);
+  ASSERT_EQ(s.probes.size(), 4u);
+  EXPECT_EQ(s.probes[0].name, "inlet_gauge");
+  EXPECT_EQ(s.probes[0].kind, "paddle_surface_elevation");
+  EXPECT_DOUBLE_EQ(s.probes[0].offset_m, 0.06);  // the paddle gauge's offset, the default
+  EXPECT_EQ(s.probes[1].name, "G1");
+  ASSERT_TRUE(s.controller);
+  EXPECT_DOUBLE_EQ(s.controller->depth_m, 0.325);
+}
+
 // A corpus file states what it must produce in its first comment lines:
 //   # expect-line: 7
 //   # expect-key: d0_m

@@ -1,0 +1,189 @@
+#include "coupling/scene/hybrid_cut.hpp"
+
+#include "coupling/scene/scene_error.hpp"
+#include "coupling/scene/section.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace coflume::scene {
+
+namespace {
+
+[[noreturn]] void fail(const LoadContext& ctx, const YAML::Node& node, const std::string& key, const std::string& expected) {
+  throw SceneError(ctx.file_of(key), ctx.line_in_source(node, key), key, expected);
+}
+
+// The lowest z at which the vertical line x meets any fill (the bed under the water), if it meets one.
+std::optional<double> bed_at(const std::vector<sph::FillRegion>& fills, double x) {
+  std::optional<double> low;
+  for (const auto& f : fills) {
+    const auto& p = f.polygon;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const sph::Vec2& a = p[i];
+      const sph::Vec2& b = p[(i + 1) % p.size()];
+      if ((a.x() <= x && b.x() >= x) || (b.x() <= x && a.x() >= x)) {
+        const double z = a.x() == b.x() ? std::min(a.y(), b.y()) : a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+        low = low ? std::min(*low, z) : z;
+      }
+    }
+  }
+  return low;
+}
+
+// Sutherland-Hodgman against the half plane x >= cut.
+std::vector<sph::Vec2> clip_polygon(const std::vector<sph::Vec2>& poly, double cut) {
+  std::vector<sph::Vec2> out;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const sph::Vec2& a = poly[i];
+    const sph::Vec2& b = poly[(i + 1) % poly.size()];
+    const bool a_in = a.x() >= cut, b_in = b.x() >= cut;
+    if (a_in) out.push_back(a);
+    if (a_in != b_in) out.push_back({cut, a.y() + (b.y() - a.y()) * (cut - a.x()) / (b.x() - a.x())});
+  }
+  // Drop repeated vertices (a vertex on the cut line appears once).
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+// The parts of a polyline with x >= cut, each a polyline of its own.
+std::vector<std::vector<sph::Vec2>> clip_polyline(const std::vector<sph::Vec2>& line, double cut) {
+  std::vector<std::vector<sph::Vec2>> parts;
+  std::vector<sph::Vec2> current;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const sph::Vec2& a = line[i];
+    const sph::Vec2& b = line[i + 1];
+    const bool a_in = a.x() >= cut, b_in = b.x() >= cut;
+    const auto crossing = [&] { return sph::Vec2(cut, a.y() + (b.y() - a.y()) * (cut - a.x()) / (b.x() - a.x())); };
+    if (a_in && current.empty()) current.push_back(a);
+    if (a_in && b_in) current.push_back(b);
+    if (a_in && !b_in) {
+      current.push_back(crossing());
+      parts.push_back(std::move(current));
+      current.clear();
+    }
+    if (!a_in && b_in) current = {crossing(), b};
+  }
+  if (current.size() >= 2) parts.push_back(std::move(current));
+  for (auto& p : parts) p.erase(std::unique(p.begin(), p.end()), p.end());
+  std::erase_if(parts, [](const auto& p) { return p.size() < 2; });
+  return parts;
+}
+
+bool probe_in_front(const ProbeRequest& p, double interface_x) {
+  if (p.kind == "point_pressure" || p.kind == "surface_elevation") return p.x_m < interface_x;
+  if (p.kind == "run_up") return std::min(p.from_m.x(), p.to_m.x()) < interface_x;
+  for (const auto& v : p.region_m)
+    if (v.x() < interface_x) return true;
+  return false;
+}
+
+}  // namespace
+
+void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
+  const YAML::Node hn = root["hybrid"];
+  HybridRequest& h = s.hybrid;
+  if (!s.geometry.paddle.present)
+    fail(ctx, root["geometry"], "geometry.paddle", "the hybrid fluid needs a geometry.paddle (the far field's paddle)");
+  const double xp = s.geometry.paddle.rest_x_m;
+  const double d0 = s.d0_m;
+  const long n = std::lround(h.interface_x_m / d0);
+  if (n < 1) fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m", fmt::format("expected at least d0 = {:g} m", d0));
+  h.interface_x_m = static_cast<double>(n) * d0;
+  const double xi = xp + h.interface_x_m;  // the interface in the scene's x
+
+  // The far field is a flat-bed flume: the bed must not move by more than d0/2 between paddle and interface.
+  const auto bed0 = bed_at(s.geometry.fills, xp + 0.5 * d0);
+  if (!bed0) fail(ctx, root["geometry"]["fills"], "geometry.fills", "the hybrid fluid needs water in front of the paddle");
+  const int samples = static_cast<int>(std::min<long>(n, 4000));
+  for (int k = 0; k <= samples; ++k) {
+    const double x = xp + 0.5 * d0 + (h.interface_x_m - 0.5 * d0) * k / std::max(samples, 1);
+    const auto bed = bed_at(s.geometry.fills, x);
+    if (!bed || std::abs(*bed - *bed0) > 0.5 * d0)
+      fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+           bed ? fmt::format("expected the interface over the flat bed in front of the paddle (the far field is a "
+                             "flat-bed flume): the bed is at z = {:g} m at x = {:g} m, at z = {:g} m at the paddle",
+                             *bed, x, *bed0)
+               : fmt::format("expected the interface inside the water: no fill at x = {:g} m", x));
+  }
+  h.far_depth_m = s.still_water_level_m - *bed0;
+  if (!(h.far_depth_m > 0.0))
+    fail(ctx, root["still_water_level_m"], "still_water_level_m", "expected the still water above the bed at the paddle");
+
+  // Probes: the absorption gauge and the elevations in front of the interface go to the far field.
+  const ProbeRequest* gauge = find_absorption_gauge(s.probes);
+  std::vector<ProbeRequest> near;
+  h.far_probes.clear();
+  if (gauge) h.far_probes.push_back(*gauge);
+  for (std::size_t i = 0; i < s.probes.size(); ++i) {
+    const ProbeRequest& p = s.probes[i];
+    const std::string key = fmt::format("probes[{}]", i);
+    if (&p == gauge) continue;
+    if (p.kind == "paddle_surface_elevation")
+      fail(ctx, root["probes"][i]["kind"], key + ".kind",
+           "the hybrid fluid's far field has one paddle gauge (the first paddle_surface_elevation); got a second");
+    if (p.name == "inlet_gauge")
+      fail(ctx, root["probes"][i]["name"], key + ".name", "a name other than inlet_gauge (the hybrid inlet's own gauge)");
+    if (!probe_in_front(p, xi)) {
+      near.push_back(p);
+    } else if (p.kind == "surface_elevation") {
+      ProbeRequest far = p;
+      far.x_m = p.x_m - xp;
+      if (far.x_m < 0.0)
+        fail(ctx, root["probes"][i]["x_m"], key + ".x_m", "expected a probe in front of the paddle (x_m >= rest_x_m)");
+      h.far_probes.push_back(far);
+    } else {
+      fail(ctx, root["probes"][i], key,
+           fmt::format("a probe behind the interface (x >= {:g} m): in front of it the far field is linear and has "
+                       "only surface_elevation probes; got {} there",
+                       xi, p.kind));
+    }
+  }
+  if (h.inlet_gauge_distance_m == 0.0) h.inlet_gauge_distance_m = gauge ? gauge->offset_m : 0.0;
+  if (!(h.inlet_gauge_distance_m < h.interface_x_m))
+    fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+         fmt::format("expected less than interface_x_m = {:g} m", h.interface_x_m));
+  ProbeRequest inlet{.name = "inlet_gauge", .kind = "paddle_surface_elevation", .offset_m = h.inlet_gauge_distance_m};
+  near.insert(near.begin(), inlet);
+  s.probes = std::move(near);
+
+  // The geometry: the whole flume's lattice, the paddle at the interface, what lies behind it kept.
+  h.whole_geometry = s.geometry;
+  sph::Geometry& g = s.geometry;
+  if (!g.lattice_origin_m) g.lattice_origin_m = sph::Vec2(g.domain.x_min_m, g.domain.z_min_m);
+  double wall_min_x = xp;
+  for (const auto& w : g.walls)
+    for (const auto& p : w.points) wall_min_x = std::min(wall_min_x, p.x());
+  const double wall_cut = xi - (xp - wall_min_x);
+  std::vector<sph::WallPolyline> walls;
+  for (const auto& w : g.walls) {
+    const auto parts = clip_polyline(w.points, wall_cut);
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      walls.push_back({k == 0 ? w.name : fmt::format("{}_{}", w.name, k + 1), parts[k]});
+  }
+  g.walls = std::move(walls);
+  std::vector<sph::FillRegion> fills;
+  for (const auto& f : g.fills) {
+    auto poly = clip_polygon(f.polygon, xi);
+    if (poly.size() >= 3) fills.push_back({f.name, std::move(poly), f.fill_level_m});
+  }
+  if (fills.empty()) fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m", "expected water behind the interface");
+  g.fills = std::move(fills);
+  g.domain.x_min_m += h.interface_x_m;
+  g.paddle.rest_x_m = xi;
+}
+
+Scene whole_flume_scene(const Scene& hybrid) {
+  Scene whole = hybrid;
+  whole.fluid = "sph";
+  whole.geometry = hybrid.hybrid.whole_geometry;
+  whole.probes.clear();
+  return whole;
+}
+
+}  // namespace coflume::scene

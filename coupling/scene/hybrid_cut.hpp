@@ -1,0 +1,25 @@
+#pragma once
+// The hybrid fluid's cut (docs/coupling.md, Hybrid fluid): a scene drawn as the whole flume becomes the
+// SPH near field behind the interface and the linear far field in front of it.
+
+#include "coupling/scene/scene.hpp"
+
+namespace coflume::scene {
+
+struct LoadContext;
+
+// For fluid: hybrid, after the scene is assembled from the whole flume. Rounds hybrid.interface_x_m to
+// whole d0; checks that the bed is flat from the paddle to the interface (far_depth_m is the still
+// water over it); moves the absorption gauge and the surface elevations in front of the interface to
+// hybrid.far_probes (x from the paddle's rest position) and refuses any other probe there; puts the
+// inlet's gauge, "inlet_gauge", first among the near field's probes; and cuts the geometry: the paddle
+// moves to the interface, the fills keep x >= the interface, the walls keep as much behind it as
+// the whole flume has behind its paddle, and the lattice stays the whole flume's. The whole flume is
+// kept in hybrid.whole_geometry. Throws SceneError naming the key.
+void cut_for_hybrid(Scene& scene, const LoadContext& ctx, const YAML::Node& root);
+
+// The same scene as the whole flume in SPH (fluid sph, the whole geometry and probes): what the
+// hybrid saves is measured against it (flume check).
+Scene whole_flume_scene(const Scene& hybrid);
+
+}  // namespace coflume::scene
