@@ -1,5 +1,5 @@
 #pragma once
-// The hybrid fluid's linear far field (docs/theory.md section 8): from the real paddle at x = 0 to the
+// The hybrid fluid's linear far field (docs/theory.md section 7): from the real paddle at x = 0 to the
 // interface x_i, where the near field (SPH) begins behind a virtual piston, the inlet.
 //
 // Two modal flumes (linear_flume.hpp), stepped with the same inlet velocity U_i (positive towards the
@@ -19,7 +19,7 @@
 // there is what the gauge would read if the inlet held still and the wave met it as a wall,
 //   tau = eta_F(x_i - x_g) - eta_Z(x_g)   (= 2 eta_I at x_g = 0, 2 cos(k x_g) eta_I for a regular wave),
 // the target with which U = G (tau - eta_m) and the ideal gain G for a gauge at x_g pass eta_I on and
-// absorb what returns (docs/theory.md section 8).
+// absorb what returns (docs/theory.md section 7).
 // Cost per step: O(modes of F + modes of Z), Z growing with valid_until_s (2 sqrt(g d) per second).
 
 #include "wavemaker/linear_flume.hpp"

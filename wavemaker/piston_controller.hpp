@@ -63,7 +63,7 @@ struct PistonControllerConfig {
   DriftConfig drift;             // drift_correction.hpp
   ControllerLimits limits;
   OdeSolverConfig solver;        // ode_integrator.hpp
-  // The hybrid fluid's inlet (linear_far_field.hpp, docs/theory.md section 8): the target elevation at
+  // The hybrid fluid's inlet (linear_far_field.hpp, docs/theory.md section 7): the target elevation at
   // the gauge is an input (set_target_elevation_m), e = tau - eta_m, with no feed-forward motion
   // (generation.signal must be "none"). With tau the far field's (2 eta_I at a gauge on the inlet) an
   // ideal absorber sends eta_I on and absorbs what comes back; the filter's |R(kh)| is the error of

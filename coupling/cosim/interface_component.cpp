@@ -65,7 +65,7 @@ ComponentDescription InterfaceComponent::make_description(const InterfaceCompone
                                                           std::string model_name) {
   ComponentDescription d{
       std::move(model_name),
-      "hybrid fluid interface: linear far field and the near field's absorbing inlet (docs/theory.md section 8)",
+      "hybrid fluid interface: linear far field and the near field's absorbing inlet (docs/theory.md section 7)",
       {{"paddle_x_m", paddle_x_reference, Causality::input, "m", 0.0, "real paddle displacement"},
        {"paddle_u_m_s", paddle_u_reference, Causality::input, "m/s", 0.0, "real paddle velocity"},
        {"eta_inlet_m", eta_inlet_reference, Causality::input, "m", 0.0, "near-field elevation at the inlet gauge"},

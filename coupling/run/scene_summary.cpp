@@ -3,7 +3,6 @@
 #include "coupling/scene/hybrid_cut.hpp"
 #include "sph/core/rate_evaluation.hpp"
 #include "sph/fluid.hpp"
-#include "sph/setup/particle_estimate.hpp"
 #include "wavemaker/absorption_experiment.hpp"
 #include "wavemaker/linear_far_field.hpp"
 
@@ -78,7 +77,7 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   s.estimated_wall_s = particles > 0.0 ? s.estimated_steps * particles / s.assumed_particle_steps_per_s : 0.0;
   if (scene.fluid == "hybrid") {
     const scene::Scene whole = scene::whole_flume_scene(scene);
-    s.whole_flume_particles = sph::estimate_particles(whole.geometry, whole.d0_m, whole.physics).total();
+    s.whole_flume_particles = static_cast<double>(scene::build_fluid_setup(whole).particles.size());
     const wavemaker::LinearFarField far({.depth_m = scene.hybrid.far_depth_m,
                                          .interface_x_m = scene.hybrid.interface_x_m,
                                          .modes_per_depth = scene.hybrid.modes_per_depth,
@@ -146,8 +145,8 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                        "model {} modes), SPH behind the inlet at x = {:g} m\n",
                        h.interface_x_m, h.far_depth_m, s.far_field_modes, s.face_model_modes,
                        scene.geometry.paddle.rest_x_m);
-    out += fmt::format("                the whole flume in SPH: about {:.0f} particles; the hybrid saves about {:.0f} "
-                       "({:.2f} times fewer)\n",
+    out += fmt::format("                the whole flume in SPH: {:.0f} particles; the hybrid saves {:.0f} ({:.2f} times "
+                       "fewer)\n",
                        s.whole_flume_particles, s.whole_flume_particles - static_cast<double>(total),
                        total ? s.whole_flume_particles / static_cast<double>(total) : 0.0);
     out += fmt::format("far probes:     {}\n", h.far_probes.size());

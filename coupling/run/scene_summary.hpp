@@ -23,8 +23,8 @@ struct SceneSummary {
   std::string lanes;                  // the CPU's SIMD lanes the assumed throughput is for
   int timed_steps = 0;                // steps of this scene timed here (0: the benchmark figure used)
   std::string timing_note;            // why the timing stopped, where it did
-  // The hybrid fluid: particles the same scene would build as the whole flume in SPH (estimated by
-  // sph::estimate_particles, as `flume check` estimates memory), and the far field's mode counts.
+  // The hybrid fluid: the particles the same scene builds as the whole flume in SPH, and the far
+  // field's mode counts.
   double whole_flume_particles = 0.0;
   int far_field_modes = 0, face_model_modes = 0;
 };

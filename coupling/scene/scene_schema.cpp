@@ -418,7 +418,7 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
 Section<HybridRequest> hybrid_section() {
   auto inlet = Section<HybridInletRequest>(
                    "inlet", "The near field's inlet: a virtual piston at the interface whose absorber passes the far "
-                            "field's wave on and absorbs what the near field sends back (docs/theory.md section 8).")
+                            "field's wave on and absorbs what the near field sends back (docs/theory.md section 7).")
                    .section("absorption", &HybridInletRequest::absorption, absorption_section(HybridInletRequest{}.absorption),
                             false)
                    .section("drift", &HybridInletRequest::drift, drift_section(), false)

@@ -1,4 +1,4 @@
-// The hybrid fluid's interface (coupling/cosim/interface_component.hpp, docs/theory.md section 8) with a
+// The hybrid fluid's interface (coupling/cosim/interface_component.hpp, docs/theory.md section 7) with a
 // linear near field, against the whole flume in one modal model: the same controller and paddle, the
 // flume cut at x_i into the linear far field and a modal near field behind the inlet piston. Linear
 // theory is the oracle: a transparent interface gives the near field the whole flume's wave and sends
@@ -148,7 +148,7 @@ Crossing cross(const Wave& w, double inlet_gauge_m) {
           std::abs(incident.amplitude() - wi) / std::abs(wi), predicted};
 }
 
-// Linear theory of the inlet (docs/theory.md section 8): with the far field exact, the near field gets
+// Linear theory of the inlet (docs/theory.md section 7): with the far field exact, the near field gets
 // (1 - R) eta_I and the far field gets R eta_I back, R the inlet absorber's reflection coefficient at
 // this frequency with the coupling's hold (wavemaker::analytic_reflection). Tolerances: the incident
 // wave within 0.5 % (the far field is exact; what is left is the least-squares fit over six periods and
@@ -168,6 +168,71 @@ TEST(HybridInterface, ALinearNearFieldReceivesTheWholeFlumesWaveUpToTheInletAbso
     EXPECT_NEAR(c.far_returned, c.predicted, 0.006) << "kh " << kh << " x_g " << x_g;
     EXPECT_NEAR(c.near_ratio, 1.0, 0.03) << "kh " << kh << " x_g " << x_g;
   }
+}
+
+// An irregular sea through the interface: JONSWAP T_p = 2 s (k_p h = 0.6), gamma 3.3, components over
+// 0.5-2 f_p (kh 0.2-1.4), in both flumes; over 50 s after the waves are established, the near field's
+// and the far field's differences from the whole flume, rms against the whole flume's rms at the
+// interface. Linear theory: each component crosses with its |R(kh)| (2.2-2.9 % in this band), so the
+// rms differences are about 2.5 %; tolerance 3.5 % (the 3 % amplitude criterion is per
+// component, met above; the rms mixes the amplitude and phase errors of all of them).
+TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
+  const double peak_period_s = 2.0;  // communication step T_p / 1000 (modal_flume's max_step)
+  const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0, start_s = 20.0, end_s = 70.0;
+  const double length_m = 0.5 * (end_s * std::sqrt(g * depth_m) + x_near) + 2.0;
+  auto jonswap_paddle = [&] {
+    auto c = exported_controller_configuration();
+    c.depth_m = depth_m;
+    c.generation.signal = "jonswap";
+    c.generation.significant_height_m = 0.02;
+    c.generation.peak_period_s = peak_period_s;
+    c.generation.max_frequency_hz = 2.0 / peak_period_s;
+    c.generation.ramp_duration_s = 4.0;
+    c.absorption.rational_fit_order = 4;
+    c.drift.method = "none";
+    return std::make_unique<ControllerComponent>(c);
+  };
+  const Wave w{0.6, peak_period_s, 2.0 * std::numbers::pi / peak_period_s, 1.0};  // only its period is used
+  Master whole(MasterOptions{.stop = to_time_point(end_s)});
+  whole.add_component("controller", jonswap_paddle());
+  whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
+  whole.connect("fluid.eta_paddle_gauge_m", "controller.eta_measured_m");
+  whole.connect("controller.paddle_x_m", "fluid.paddle_x_m");
+  whole.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+  InterfaceComponentConfig ic;
+  ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth,
+                  .valid_until_s = end_s + 1.0, .gravity_m_per_s2 = g};
+  ic.probes = {{"far", x_far}};
+  ic.inlet = inlet_controller();
+  Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
+  hybrid.add_component("controller", jonswap_paddle());
+  hybrid.add_component("interface", std::make_unique<InterfaceComponent>(ic));
+  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w));
+  hybrid.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
+  hybrid.connect("controller.paddle_x_m", "interface.paddle_x_m");
+  hybrid.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
+  hybrid.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
+  hybrid.connect("interface.inlet_x_m", "fluid.paddle_x_m");
+  hybrid.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+  double sum_ref = 0.0, sum_near = 0.0, sum_far = 0.0, sum_incident = 0.0;
+  whole.initialise();
+  hybrid.initialise();
+  while (whole.step()) {
+    ASSERT_TRUE(hybrid.step());
+    if (to_seconds(whole.time()) <= start_s) continue;
+    const double ref = whole.value("fluid.eta_interface_m");
+    sum_ref += ref * ref;
+    sum_near += std::pow(hybrid.value("fluid.eta_near_m") - whole.value("fluid.eta_near_m"), 2);
+    sum_far += std::pow(hybrid.value("interface.eta_far_m") - whole.value("fluid.eta_far_m"), 2);
+    sum_incident += std::pow(hybrid.value("interface.eta_incident_m") - ref, 2);
+  }
+  const double near = std::sqrt(sum_near / sum_ref), far = std::sqrt(sum_far / sum_ref);
+  const double incident = std::sqrt(sum_incident / sum_ref);
+  std::printf("JONSWAP T_p %.1f s: rms near-field error %.4f, sent back %.4f, incident error %.4f (of the rms at x_i)\n",
+              peak_period_s, near, far, incident);
+  EXPECT_LT(near, 0.035);
+  EXPECT_LT(far, 0.035);
+  EXPECT_LT(incident, 0.01);
 }
 
 std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s) {
