@@ -24,7 +24,8 @@ constexpr double kG2N[] = {1.0, 0.24663, 0.08971};
 constexpr double kG2D[] = {1.0, 0.41570, 0.04485};
 
 // Fourth-order fit (ours; `scripts/fit_rational_absorption.py --order 4`, scipy's differential
-// evolution, the same band and constraints as order 2; three seeds agree): max |R| 2.74 % for kh <= 2;
+// evolution, the same band and constraints as order 2; seeds 0-2 agree, a local optimum: seed 3 finds
+// 2.44 %, docs/wavemaker.md): max |R| 2.74 % for kh <= 2;
 // poles damped 0.60 (pair at |Omega| 2.49) and two real ones (Omega 2.27, 0.33); Re G >= 0.318
 // sqrt(g/h) everywhere; |G| <= 2 sqrt(g/h). Ascending in s~.
 constexpr double kG4N[] = {1.0, 3.65988, 2.87896, 0.99931, 0.43071};

@@ -50,7 +50,9 @@ struct ReflectionArgs {
   std::string plot_script;
 };
 
-// The run's gauges the analysis uses (--gauges, or every surface_elevation probe), with positions.
+// The run's gauges the analysis uses (--gauges, or every surface_elevation probe), with positions in
+// the scene's x. A hybrid run's far-field probes (scene.hybrid.far_probes, x from the paddle) are
+// found by name too; by default the near field's are used.
 struct Gauges {
   std::vector<std::string> names;
   std::vector<double> x_m;
@@ -66,12 +68,15 @@ Gauges gauges_of(const scene::Scene& s, const std::vector<std::string>& asked) {
     throw std::invalid_argument("need at least two surface_elevation gauges (the scene has " +
                                 std::to_string(g.names.size()) + "); name them with --gauges");
   for (const auto& n : g.names) {
-    const auto it = std::find_if(s.probes.begin(), s.probes.end(), [&](const auto& p) {
-      return p.name == n && p.kind == "surface_elevation";
-    });
-    if (it == s.probes.end())
+    const auto named = [&](const auto& p) { return p.name == n && p.kind == "surface_elevation"; };
+    const auto it = std::find_if(s.probes.begin(), s.probes.end(), named);
+    const auto far = std::find_if(s.hybrid.far_probes.begin(), s.hybrid.far_probes.end(), named);
+    if (it != s.probes.end())
+      g.x_m.push_back(it->x_m);
+    else if (far != s.hybrid.far_probes.end())
+      g.x_m.push_back(far->x_m + s.hybrid.whole_geometry.paddle.rest_x_m);
+    else
       throw std::invalid_argument("'" + n + "' is not a surface_elevation probe of the run's scene");
-    g.x_m.push_back(it->x_m);
   }
   return g;
 }

@@ -115,6 +115,26 @@ class SphSide final : public FluidSide {
 
 // --- the linear flume surrogate ---------------------------------------------------------------
 
+// A modal flume's probes (the surrogate's, the hybrid far field's): the absorption gauge sets the
+// gauge distance and reads eta_paddle_gauge_m, every other probe is an elevation at a fixed x read as
+// eta_<name>_m. Returns (probe column, component output) in the scene's order.
+template <class FixedProbe>
+std::vector<std::pair<std::string, std::string>> linear_probe_columns(const std::vector<scene::ProbeRequest>& probes,
+                                                                      double& gauge_distance_m,
+                                                                      std::vector<FixedProbe>& fixed) {
+  std::vector<std::pair<std::string, std::string>> columns;
+  for (const auto& p : probes) {
+    if (p.kind == "paddle_surface_elevation") {
+      gauge_distance_m = p.offset_m;
+      columns.push_back({p.name + "_m", "eta_paddle_gauge_m"});
+    } else {
+      fixed.push_back({p.name, p.x_m});
+      columns.push_back({p.name + "_m", "eta_" + p.name + "_m"});
+    }
+  }
+  return columns;
+}
+
 class LinearSide final : public FluidSide {
  public:
   explicit LinearSide(const scene::Scene& scene) : request_(scene.linear) {
@@ -123,15 +143,7 @@ class LinearSide final : public FluidSide {
                scene.controller ? scene.controller->gravity_m_per_s2 : 9.81};
     c.paddle_gauge_moves = scene.linear.paddle_gauge_moves;
     c.max_step = cosim::to_duration(scene.linear.max_step_s);
-    for (const auto& p : scene.probes) {
-      if (p.kind == "paddle_surface_elevation") {
-        c.paddle_gauge_distance_m = p.offset_m;
-        columns_.push_back({p.name + "_m", "eta_paddle_gauge_m"});
-      } else {
-        c.probes.push_back({p.name, p.x_m});
-        columns_.push_back({p.name + "_m", "eta_" + p.name + "_m"});
-      }
-    }
+    columns_ = linear_probe_columns(scene.probes, c.paddle_gauge_distance_m, c.probes);
     try {
       component_ = std::make_unique<cosim::LinearFlumeComponent>(c);
     } catch (const std::invalid_argument& e) {
@@ -187,15 +199,7 @@ class HybridSide final : public FluidSide {
     c.far_field = {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
                    .valid_until_s = scene.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
                    .gravity_m_per_s2 = scene.physics.gravity_m_s2};
-    for (const auto& p : h.far_probes) {
-      if (p.kind == "paddle_surface_elevation") {
-        c.paddle_gauge_distance_m = p.offset_m;
-        columns_.push_back({p.name + "_m", "eta_paddle_gauge_m"});
-      } else {
-        c.probes.push_back({p.name, p.x_m});
-        columns_.push_back({p.name + "_m", "eta_" + p.name + "_m"});
-      }
-    }
+    columns_ = linear_probe_columns(h.far_probes, c.paddle_gauge_distance_m, c.probes);
     c.inlet.absorption = h.inlet.absorption;
     c.inlet.drift = h.inlet.drift;
     c.inlet.solver = h.inlet.solver;

@@ -70,6 +70,23 @@ std::unique_ptr<LinearFlumeComponent> modal_flume(double length_m, std::vector<L
   return std::make_unique<LinearFlumeComponent>(c);
 }
 
+// The whole flume: controller -> fluid. The hybrid: controller -> interface -> near field, as a
+// hybrid run couples them (coupling/run/run_scene.cpp).
+void connect_whole(Master& m) {
+  m.connect("fluid.eta_paddle_gauge_m", "controller.eta_measured_m");
+  m.connect("controller.paddle_x_m", "fluid.paddle_x_m");
+  m.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+}
+
+void connect_hybrid(Master& m) {
+  m.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
+  m.connect("controller.paddle_x_m", "interface.paddle_x_m");
+  m.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
+  m.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
+  m.connect("interface.inlet_x_m", "fluid.paddle_x_m");
+  m.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+}
+
 // Complex amplitude of `series` at omega, least squares over whole periods.
 struct Fit {
   double omega, start_s, end_s;
@@ -103,9 +120,7 @@ Crossing cross(const Wave& w, double inlet_gauge_m) {
   Master whole(MasterOptions{.stop = to_time_point(end_s)});
   whole.add_component("controller", paddle(w));
   whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
-  whole.connect("fluid.eta_paddle_gauge_m", "controller.eta_measured_m");
-  whole.connect("controller.paddle_x_m", "fluid.paddle_x_m");
-  whole.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+  connect_whole(whole);
 
   InterfaceComponentConfig ic;
   ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth, .valid_until_s = end_s + 1.0,
@@ -119,12 +134,7 @@ Crossing cross(const Wave& w, double inlet_gauge_m) {
   hybrid.add_component("controller", paddle(w));
   hybrid.add_component("interface", std::move(interface));
   hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w, inlet_gauge_m));
-  hybrid.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
-  hybrid.connect("controller.paddle_x_m", "interface.paddle_x_m");
-  hybrid.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
-  hybrid.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
-  hybrid.connect("interface.inlet_x_m", "fluid.paddle_x_m");
-  hybrid.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+  connect_hybrid(hybrid);
 
   Fit whole_near{w.omega, start_s, end_s}, whole_far = whole_near, hybrid_near = whole_near, hybrid_far = whole_near;
   Fit whole_interface = whole_near, incident = whole_near;
@@ -196,9 +206,7 @@ TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
   Master whole(MasterOptions{.stop = to_time_point(end_s)});
   whole.add_component("controller", jonswap_paddle());
   whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
-  whole.connect("fluid.eta_paddle_gauge_m", "controller.eta_measured_m");
-  whole.connect("controller.paddle_x_m", "fluid.paddle_x_m");
-  whole.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
+  connect_whole(whole);
   InterfaceComponentConfig ic;
   ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth,
                   .valid_until_s = end_s + 1.0, .gravity_m_per_s2 = g};
@@ -208,12 +216,7 @@ TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
   hybrid.add_component("controller", jonswap_paddle());
   hybrid.add_component("interface", std::make_unique<InterfaceComponent>(ic));
   hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w));
-  hybrid.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
-  hybrid.connect("controller.paddle_x_m", "interface.paddle_x_m");
-  hybrid.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
-  hybrid.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
-  hybrid.connect("interface.inlet_x_m", "fluid.paddle_x_m");
-  hybrid.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+  connect_hybrid(hybrid);
   double sum_ref = 0.0, sum_near = 0.0, sum_far = 0.0, sum_incident = 0.0;
   whole.initialise();
   hybrid.initialise();
@@ -246,12 +249,7 @@ std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s) {
   hybrid->add_component("controller", paddle(w));
   hybrid->add_component("interface", std::make_unique<InterfaceComponent>(ic));
   hybrid->add_component("fluid", modal_flume(6.0, {{"near", 1.0}}, w));
-  hybrid->connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
-  hybrid->connect("controller.paddle_x_m", "interface.paddle_x_m");
-  hybrid->connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
-  hybrid->connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
-  hybrid->connect("interface.inlet_x_m", "fluid.paddle_x_m");
-  hybrid->connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+  connect_hybrid(*hybrid);
   return hybrid;
 }
 

@@ -131,10 +131,10 @@ TEST(SceneLoad, HybridSceneIsTheWholeFlumeCutAtTheInterface) {
   EXPECT_DOUBLE_EQ(s.geometry.walls[0].points.back().x(), 5.865);
   ASSERT_EQ(s.geometry.fills.size(), 1u);
   for (const auto& p : s.geometry.fills[0].polygon) EXPECT_GE(p.x(), 1.8);
-  ASSERT_EQ(s.hybrid.far_probes.size(), 2u);
+  ASSERT_EQ(s.hybrid.far_probes.size(), 4u);
   EXPECT_EQ(s.hybrid.far_probes[0].name, "eta_paddle");
-  EXPECT_EQ(s.hybrid.far_probes[1].name, "F1");
-  EXPECT_DOUBLE_EQ(s.hybrid.far_probes[1].x_m, 1.0);
+  EXPECT_EQ(s.hybrid.far_probes[2].name, "F2");
+  EXPECT_DOUBLE_EQ(s.hybrid.far_probes[2].x_m, 1.0);
   ASSERT_EQ(s.probes.size(), 4u);
   EXPECT_EQ(s.probes[0].name, "inlet_gauge");
   EXPECT_EQ(s.probes[0].kind, "paddle_surface_elevation");
