@@ -25,7 +25,8 @@ opt_dynamic_corrected, opt_dynamic_corrected_rho06, opt_repulsive_corrected (the
 With `--base repulsive_corrected` (or repulsive_corrected_cubic, dynamic_corrected, adami_corrected) the resolution points run that physics instead
 of the seed's, and the options are the sweep opt_continuity, opt_shepard_all, opt_shepard_near,
 opt_wendland, opt_cubic, opt_artificial, opt_laminar, opt_symplectic, opt_float_pairs (the pair
-arithmetic in float), each one section changed from the base; use one study folder per base.
+arithmetic in float), each one section changed from the base, and opt_hybrid (SPH only behind 2.5 m,
+the modal linear flume in front: `fluid: hybrid`); use one study folder per base.
 A point that has not completed (interrupted, or still running) is reported with the throughput of its
 last progress line and an extrapolated cost.
 """
@@ -92,6 +93,16 @@ def physics_layers(base_name, option=None):
     is the physics a point is known by (in point.json and the result store); flume composes it."""
     layers = [BASES[b]["physics"] for b in base_chain(base_name) if BASES[b]["physics"]]
     return layers + ([option] if option else [])
+
+
+def option_keys(option):
+    """The scene keys an option lays over its base: its physics sections under `physics:`, and the keys of
+    its `scene:` entry (another fluid, say: `fluid: hybrid`) at the top level as they are."""
+    option = dict(option or {})
+    keys = dict(option.pop("scene", None) or {})
+    if option:
+        keys["physics"] = option
+    return keys
 
 
 PROGRESS_RE = re.compile(r"t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s .*steps (\d+) .* wall (\S+)")
@@ -187,7 +198,7 @@ def plan(args):
         if h not in tops:
             tops[h] = write_layers(study, args.base, h, args.snapshot_interval)
         top = tops[h]
-        keys = {"physics": p["option"]} if p.get("option") else {}
+        keys = option_keys(p.get("option"))
         if p["end_time_s"] != lnec_scene.END_TIME_S:
             keys["end_time_s"] = p["end_time_s"]
         write_if_changed(os.path.join(d, "scene.yaml"),

@@ -55,10 +55,13 @@ def composition_rules(flume):
             got = resolved(flume, os.path.join(tmp, name, "scene.yaml"))
             if not got:
                 continue
+            # An option's `scene:` keys (fluid: hybrid) go to the top level, the others under physics.
+            physics_keys = sorted(k for k in option if k != "scene")
+            scene_keys = sorted(option.get("scene") or {})
             changed = sorted(k for k in set(got["physics"]) | set(phys) if got["physics"].get(k) != phys.get(k))
-            check(changed == sorted(option), f"{name} changes only {sorted(option)}: {changed}")
-            others = {k: v for k, v in got.items() if k != "physics"}
-            check(others == {k: v for k, v in base.items() if k != "physics"}, f"{name} changes nothing but physics")
+            check(changed == physics_keys, f"{name} changes only {physics_keys}: {changed}")
+            top = sorted(k for k in (set(got) | set(base)) - {"physics"} if got.get(k) != base.get(k))
+            check(top == scene_keys, f"{name} changes at the top level only {scene_keys}: {top}")
             if name == "opt_wendland":
                 check(got["physics"]["kernel"] == {"name": "wendland_c2", "h_coef": 0.92, "gradient_correction": True},
                       f"opt_wendland keeps the corrected kernel's keys: {got['physics']['kernel']}")

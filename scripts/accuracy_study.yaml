@@ -61,7 +61,8 @@ bases:
     physics:
       walls: {name: mdbc_walls}
 
-# The options, each run at `--options-h` as `opt_<name>` and compared with res_H<options-h>.
+# The options, each run at `--options-h` as `opt_<name>` and compared with res_H<options-h>; an option
+# is a physics fragment, and its `scene:` entry, if any, holds top-level scene keys.
 options:
   # Over `--base seed`: variations of the seed physics.
   seed:
@@ -110,3 +111,7 @@ options:
     opt_symplectic: {time_integrator: {name: symplectic}}
     # Not physics but arithmetic: the pair sums in eight float lanes (physics.pair_arithmetic).
     opt_float_pairs: {pair_arithmetic: float}
+    # Not physics but the domain: SPH only behind 2.5 m (G1 at 2.64 m lies behind it), the modal linear
+    # flume from the paddle to there (fluid: hybrid, docs/coupling.md). An option's `scene:` keys go to
+    # the top level of its scene, the others under physics.
+    opt_hybrid: {scene: {fluid: hybrid, hybrid: {interface_x_m: 2.5}}}
