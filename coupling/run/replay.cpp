@@ -39,12 +39,12 @@ struct RecordedRun {
   json manifest;
   scene::Scene scene;
   io::TimeSeries exchange;
-  std::string gauge_column;  // "fluid.<paddle gauge output>"
+  std::string gauge_column;  // "fluid.<paddle gauge output>" (hybrid: "interface.eta_paddle_gauge_m")
   std::string gauge_unit;
 };
 
 const scene::ProbeRequest& paddle_gauge(const scene::Scene& s) {
-  return *scene::find_absorption_gauge(s.probes);  // a scene with a controller has one (the loader checks)
+  return *scene::controller_gauge(s);  // a scene with a controller has one (the loader checks)
 }
 
 RecordedRun read_recorded_run(const fs::path& dir) {
@@ -71,8 +71,11 @@ RecordedRun read_recorded_run(const fs::path& dir) {
         dir.string(), r.scene.coupling.record_every_n_steps));
   const fs::path h5 = dir / "exchange.h5";
   r.exchange = io::read_hdf5_time_series(h5);
+  // The controller's gauge: the fluid's output, or for the hybrid fluid the far field's (the fluid's is
+  // the near field's inlet gauge there).
+  const std::string gauge_source = r.scene.fluid == "hybrid" ? "interface.eta_paddle_gauge_m" : "fluid.";
   for (std::size_t i = 0; i < r.exchange.names.size(); ++i)
-    if (r.exchange.names[i].starts_with("fluid.")) {
+    if (r.exchange.names[i].starts_with(gauge_source)) {
       r.gauge_column = r.exchange.names[i];
       r.gauge_unit = r.exchange.units[i];
     }
@@ -123,7 +126,7 @@ ReplayResult replay_controller(const ReplayOptions& options) {
   std::vector<cosim::TimePoint> times;
   times.reserve(run.exchange.t_s.size());
   for (double t : run.exchange.t_s) times.push_back(cosim::to_time_point(t));
-  const std::string gauge = run.gauge_column.substr(std::string("fluid.").size());
+  const std::string gauge = run.gauge_column.substr(run.gauge_column.find('.') + 1);
   auto controller = make_controller(controller_scene);
   auto playback = std::make_unique<cosim::PlaybackComponent>(
       times, run.exchange.column(run.gauge_column), gauge, run.gauge_unit,

@@ -32,6 +32,10 @@ const ProbeRequest* find_absorption_gauge(const std::vector<ProbeRequest>& probe
   return gauge == probes.end() ? nullptr : &*gauge;
 }
 
+const ProbeRequest* controller_gauge(const Scene& scene) {
+  return find_absorption_gauge(scene.fluid == "hybrid" ? scene.hybrid.far_probes : scene.probes);
+}
+
 std::vector<sph::ProbeSpec> probe_specs(const Scene& scene) {
   std::vector<sph::ProbeSpec> specs;
   for (const auto& p : scene.probes) specs.push_back(to_spec(p, scene));

@@ -157,6 +157,10 @@ sph::FluidSetup build_fluid_setup(const Scene& scene);
 // as plain probes). nullptr when the scene has none; the loader requires one for a controller.
 const ProbeRequest* find_absorption_gauge(const std::vector<ProbeRequest>& probes);
 
+// The gauge the scene's controller measures at: find_absorption_gauge of the probes, or of the far
+// field's probes for the hybrid fluid (its near field's first paddle gauge is the inlet's).
+const ProbeRequest* controller_gauge(const Scene& scene);
+
 // The scene's probes as the SPH probe library's specs (sph/probes/probe.hpp), in scene order; the
 // surface searches span the domain's z range.
 std::vector<sph::ProbeSpec> probe_specs(const Scene& scene);

@@ -41,8 +41,7 @@ double default_depth_ref(const SceneInput& in) {
 // have. `key` names the controller section in the error.
 const ProbeRequest& absorption_gauge(const Scene& s, const LoadContext& ctx, const YAML::Node& node,
                                      const std::string& key) {
-  // The hybrid fluid's absorption gauge is the far field's (the first of hybrid.far_probes, cut_for_hybrid).
-  const ProbeRequest* gauge = find_absorption_gauge(s.fluid == "hybrid" ? s.hybrid.far_probes : s.probes);
+  const ProbeRequest* gauge = controller_gauge(s);  // the far field's for the hybrid fluid
   if (!gauge) fail_at(ctx, node, key, "a controller needs a paddle_surface_elevation probe (its absorption gauge)");
   return *gauge;
 }

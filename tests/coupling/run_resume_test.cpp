@@ -7,6 +7,7 @@
 // A run a monitor stopped resumes with a wider bound (--monitor) and matches the straight run.
 #include "coupling/io/time_series_reader.hpp"
 #include "coupling/run/checkpoint.hpp"
+#include "coupling/run/replay.hpp"
 #include "coupling/run/run_scene.hpp"
 #include "coupling/scene/scene.hpp"
 
@@ -154,6 +155,10 @@ TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
   EXPECT_EQ(probes.substr(0, probes.find('\n')), "t_s,eta_paddle_m,inlet_gauge_m,G1_m");  // far field, then near
   const std::string exchange = read_bytes(out / "exchange.csv");
   EXPECT_NE(exchange.find("interface.inlet_x_m"), std::string::npos);
+  // A replay plays the far field's paddle gauge (not the near field's inlet gauge) back into the
+  // controller and gives the recorded paddle motion, bit for bit.
+  const ReplayResult replay = replay_controller({.run_dir = out, .out_dir = root / "replay"});
+  EXPECT_TRUE(replay.identical) << replay.paddle_x_max_abs_difference_m;
 }
 
 // A scene with physics.settle_s: the resume restores the settled state from the checkpoint and takes
