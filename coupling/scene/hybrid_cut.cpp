@@ -2,12 +2,14 @@
 
 #include "coupling/scene/scene_error.hpp"
 #include "coupling/scene/section.hpp"
+#include "wavemaker/linear_far_field.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 namespace coflume::scene {
@@ -114,6 +116,16 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   h.far_depth_m = s.still_water_level_m - *bed0;
   if (!(h.far_depth_m > 0.0))
     fail(ctx, root["still_water_level_m"], "still_water_level_m", "expected the still water above the bed at the paddle");
+  // The far field's two modal flumes, before anything is allocated: the face model grows with the end
+  // time (linear_far_field.hpp), about 110 bytes a mode.
+  const double kappa_max = h.modes_per_depth / h.far_depth_m;
+  const double face_m = wavemaker::face_model_length_m(h.far_depth_m, s.end_time_s, s.physics.gravity_m_s2);
+  const double modes = std::ceil(kappa_max * face_m / std::numbers::pi) + std::ceil(kappa_max * h.interface_x_m / std::numbers::pi);
+  if (modes > kMaxFarFieldModes)
+    fail(ctx, root["end_time_s"], "end_time_s",
+         fmt::format("expected an end time the hybrid far field can hold: {:.3g} modes for end_time_s = {:g} s (the face model is "
+                     "{:.3g} m long, 0.5 sqrt(g d) t_end + 10 d, at hybrid.modes_per_depth = {:g}); at most {:g}",
+                     modes, s.end_time_s, face_m, h.modes_per_depth, kMaxFarFieldModes));
 
   // Probes: the absorption gauge and the elevations in front of the interface go to the far field.
   const ProbeRequest* gauge = find_absorption_gauge(s.probes);

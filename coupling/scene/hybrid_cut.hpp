@@ -8,9 +8,13 @@ namespace coflume::scene {
 
 struct LoadContext;
 
+// The most modes the hybrid far field may have, far field and face model together (about 1.1 GB):
+// at depth 0.325 m and 80 modes per depth, a face model for about 39 h of simulated time.
+inline constexpr double kMaxFarFieldModes = 1e7;
+
 // For fluid: hybrid, after the scene is assembled from the whole flume. Rounds hybrid.interface_x_m to
 // whole d0; checks that the bed is flat from the paddle to the interface (far_depth_m is the still
-// water over it); moves the absorption gauge and the surface elevations in front of the interface to
+// water over it) and that the far field's modes fit kMaxFarFieldModes; moves the absorption gauge and the surface elevations in front of the interface to
 // hybrid.far_probes (x from the paddle's rest position) and refuses any other probe there; puts the
 // inlet's gauge, "inlet_gauge", first among the near field's probes; and cuts the geometry: the paddle
 // moves to the interface, the fills keep x >= the interface, the walls keep as much behind it as
