@@ -59,9 +59,18 @@ struct LinearFlumeRequest {
 // The hybrid fluid (docs/coupling.md, Hybrid fluid; coupling/cosim/interface_component.hpp): the modal
 // linear far field from the paddle to the interface, SPH from there on behind a virtual piston, the
 // inlet, whose absorber the scene configures here.
+// The inlet's default absorber: rational_fit order 4 (the smallest |R| in kh 0.05-2) with the gauge
+// distance compensated (the inlet's gauge sits in front of it in the SPH).
+inline wavemaker::AbsorptionConfig inlet_absorption_default() {
+  wavemaker::AbsorptionConfig c;
+  c.filter = "rational_fit";
+  c.rational_fit_order = 4;
+  c.compensate_gauge_distance = true;
+  return c;
+}
+
 struct HybridInletRequest {
-  wavemaker::AbsorptionConfig absorption{.filter = "rational_fit", .rational_fit_order = 4,
-                                         .compensate_gauge_distance = true};
+  wavemaker::AbsorptionConfig absorption = inlet_absorption_default();
   wavemaker::DriftConfig drift;
   wavemaker::OdeSolverConfig solver;
 };
