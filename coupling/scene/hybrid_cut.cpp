@@ -160,7 +160,10 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   if (!(h.inlet_gauge_distance_m < h.interface_x_m))
     fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
          fmt::format("expected less than interface_x_m = {:g} m", h.interface_x_m));
-  ProbeRequest inlet{.name = "inlet_gauge", .kind = "paddle_surface_elevation", .offset_m = h.inlet_gauge_distance_m};
+  ProbeRequest inlet;
+  inlet.name = "inlet_gauge";
+  inlet.kind = "paddle_surface_elevation";
+  inlet.offset_m = h.inlet_gauge_distance_m;
   near.insert(near.begin(), inlet);
   s.probes = std::move(near);
 
