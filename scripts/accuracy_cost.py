@@ -440,25 +440,27 @@ def plots(results, img_dir, prefix="lnec"):
     ax.set_xscale("log"); ax.set_xlabel("wall time [s] (this machine; the seed point on its own)"); ax.set_ylabel("|cumulative overtopping error after W6| [%]")
     ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
     fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_pareto.png"); fig.savefig(p, dpi=110); plt.close(fig); out["pareto"] = p
-    # Cost vs resolution.
+    # Cost vs resolution (none when no resolution point has a cost: `collect --only` of options alone).
     res = [r for r in results if r["kind"] == "resolution" and r.get("full_wall_time_s")]
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    meas = [r for r in res if not r["extrapolated"]]
-    extr = [r for r in res if r["extrapolated"]]
-    ax.plot([r["h_over_d0"] for r in meas], [r["full_wall_time_s"] for r in meas], "o", label="measured (full 12 s)")
-    ax.plot([r["h_over_d0"] for r in extr], [r["full_wall_time_s"] for r in extr], "^", mfc="none",
-            label="extrapolated from a partial run's throughput")
-    fit = None
-    if len(res) >= 2:
-        x = np.log([r["h_over_d0"] for r in res]); y = np.log([r["full_wall_time_s"] for r in res])
-        pexp, c = np.polyfit(x, y, 1)
-        fit = {"exponent": float(pexp), "prefactor_s": float(math.exp(c)), "points": len(res)}
-        xx = np.linspace(min(x), max(x), 50)
-        ax.plot(np.exp(xx), np.exp(c + pexp * xx), "k--", lw=0.8, label=f"fit: wall ~ (H/d0)^{pexp:.2f}")
-    ax.set_xscale("log"); ax.set_yscale("log"); ax.set_xlabel("H/d0"); ax.set_ylabel("wall time for 12 s [s]")
-    ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
-    fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_cost_vs_resolution.png"); fig.savefig(p, dpi=110); plt.close(fig)
-    out["cost"] = p; out["fit"] = fit
+    out["cost"] = out["fit"] = None
+    if res:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        meas = [r for r in res if not r["extrapolated"]]
+        extr = [r for r in res if r["extrapolated"]]
+        ax.plot([r["h_over_d0"] for r in meas], [r["full_wall_time_s"] for r in meas], "o", label="measured (full 12 s)")
+        ax.plot([r["h_over_d0"] for r in extr], [r["full_wall_time_s"] for r in extr], "^", mfc="none",
+                label="extrapolated from a partial run's throughput")
+        fit = None
+        if len(res) >= 2:
+            x = np.log([r["h_over_d0"] for r in res]); y = np.log([r["full_wall_time_s"] for r in res])
+            pexp, c = np.polyfit(x, y, 1)
+            fit = {"exponent": float(pexp), "prefactor_s": float(math.exp(c)), "points": len(res)}
+            xx = np.linspace(min(x), max(x), 50)
+            ax.plot(np.exp(xx), np.exp(c + pexp * xx), "k--", lw=0.8, label=f"fit: wall ~ (H/d0)^{pexp:.2f}")
+        ax.set_xscale("log"); ax.set_yscale("log"); ax.set_xlabel("H/d0"); ax.set_ylabel("wall time for 12 s [s]")
+        ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
+        fig.tight_layout(); p = os.path.join(img_dir, f"{prefix}_cost_vs_resolution.png"); fig.savefig(p, dpi=110); plt.close(fig)
+        out["cost"] = p; out["fit"] = fit
     # Options.
     opts = [r for r in results if r["kind"] == "option" or (r["kind"] == "resolution" and "overtopping" in r
                                                            and r["h_over_d0"] == (results[-1]["h_over_d0"]))]
@@ -753,7 +755,8 @@ def write_doc(path, results, finest, figs, study, store=None):
                  "(measured and extrapolated together; N ~ (H/d0)^2 particles times steps ~ H/d0 gives 3 in theory)."
                  f"{note}\n")
     L.append(f"![Pareto](img/{os.path.basename(figs['pareto'])})\n")
-    L.append(f"![cost](img/{os.path.basename(figs['cost'])})\n")
+    if figs.get("cost"):
+        L.append(f"![cost](img/{os.path.basename(figs['cost'])})\n")
     if "options" in figs:
         L.append(f"![options](img/{os.path.basename(figs['options'])})\n")
     if finest and "overtopping" in finest:
