@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 #include <omp.h>
 
 #include <algorithm>
@@ -94,6 +97,17 @@ namespace {
 
 // The controller line and, for an absorbing controller with a wave of known frequency, what its
 // absorption gives at that wave (wavemaker::check_absorption) and a warning outside its band.
+// The shortest period the scene's controller generates: a regular wave's, a spectrum's highest component
+// (default 3 f_p); NaN without a built-in controller or for a paddle file.
+double shortest_generated_period_s(const scene::Scene& scene) {
+  if (!scene.controller) return std::numeric_limits<double>::quiet_NaN();
+  const auto& g = scene.controller->generation;
+  if (g.signal == "regular" || g.signal == "regular_second_order") return g.period_s;
+  if (g.signal == "jonswap" || g.signal == "pierson_moskowitz")
+    return std::isfinite(g.max_frequency_hz) ? 1.0 / g.max_frequency_hz : g.peak_period_s / 3.0;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 std::string controller_lines(const scene::Scene& scene) {
   if (!scene.controller) return "";
   const auto& c = *scene.controller;
@@ -149,6 +163,12 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                        "fewer)\n",
                        s.whole_flume_particles, s.whole_flume_particles - static_cast<double>(total),
                        total ? s.whole_flume_particles / static_cast<double>(total) : 0.0);
+    if (const double t = shortest_generated_period_s(scene); scene.coupling.communication_step == "fixed" &&
+                                                             std::isfinite(t) && scene.coupling.step_s > t / 1000.0)
+      out += fmt::format("WARNING:        coupling.step_s = {:g} s is longer than T/1000 of the shortest generated wave "
+                         "(T = {:.3g} s): the hybrid inlet's explicit loop then adds to its |R| (5.5-7 % at T/100 "
+                         "against 2.2-2.8 % at T/1000, docs/coupling.md)\n",
+                         scene.coupling.step_s, t);
     out += fmt::format("far probes:     {}\n", h.far_probes.size());
     for (const auto& p : h.far_probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   }

@@ -273,6 +273,21 @@ TEST(SceneSummary, WarnsThatFloatPairsAreSlowerOnACpuWithAvx512Lanes) {
   EXPECT_FALSE(warns("double", "AVX-512"));
 }
 
+// A hybrid scene with a fixed communication step longer than T/1000 gets a warning (the inlet's explicit
+// loop; docs/coupling.md, Hybrid fluid); following the SPH step or a short fixed step does not.
+TEST(SceneSummary, WarnsWhenAHybridSceneCouplesInLongFixedSteps) {
+  scene::Scene hybrid = scene::load_scene(std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/sph_hybrid.yaml");
+  SceneSummary s;
+  const auto warns = [&](const std::string& step, double step_s) {
+    hybrid.coupling.communication_step = step;
+    hybrid.coupling.step_s = step_s;
+    return format_summary(hybrid, s).find("longer than T/1000") != std::string::npos;
+  };
+  EXPECT_TRUE(warns("fixed", 0.013));    // T/100 of the 1.3 s wave
+  EXPECT_FALSE(warns("fixed", 0.001));   // T/1300
+  EXPECT_FALSE(warns("fluid_step", 0.013));
+}
+
 // physics.settle_s is stepped by the Fluid's constructor; check must not run it (a 1 s settle of a
 // 44k-particle scene took over 10 min). Here 60 s of settling (the bound's largest) would be about
 // 250,000 steps of the tiny scene, beyond the test's time limit: the summary builds the fluid
