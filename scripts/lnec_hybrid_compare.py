@@ -48,10 +48,10 @@ def main():
     for wave in whole:
         if wave in hybrid:
             result["overtopping"][wave] = {"whole": whole[wave], "hybrid": hybrid[wave],
-                                           "difference": hybrid[wave] / whole[wave] - 1.0}
+                                           "difference": hybrid[wave] / whole[wave] - 1.0 if whole[wave] else float("nan")}
     for g in a.gauges:
         hw, hh = mean_height(a.whole, g, a.from_s, a.to_s), mean_height(a.hybrid, g, a.from_s, a.to_s)
-        result["heights"][g] = {"whole_m": hw, "hybrid_m": hh, "difference": hh / hw - 1.0}
+        result["heights"][g] = {"whole_m": hw, "hybrid_m": hh, "difference": hh / hw - 1.0 if hw else float("nan")}
     for wave, v in result["overtopping"].items():
         print(f"{wave}: whole {v['whole']:.5f} hybrid {v['hybrid']:.5f} m3/m ({100 * v['difference']:+.1f} %)")
     for g, v in result["heights"].items():

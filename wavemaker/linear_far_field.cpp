@@ -1,5 +1,6 @@
 #include "wavemaker/linear_far_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -39,11 +40,22 @@ double face_model_length_m(double depth_m, double valid_until_s, double gravity_
   return 0.5 * std::sqrt(gravity_m_per_s2 * depth_m) * valid_until_s + 10.0 * depth_m;
 }
 
+namespace {
+double face_length_for(const LinearFarFieldConfig& c) {  // and at least 10 d beyond the inlet's gauge
+  return std::max(face_model_length_m(c.depth_m, c.valid_until_s, c.gravity_m_per_s2),
+                  c.inlet_gauge_distance_m + 10.0 * c.depth_m);
+}
+}  // namespace
+
+std::pair<int, int> LinearFarField::mode_counts(const LinearFarFieldConfig& config) {
+  const LinearFarFieldConfig c = validated(config);
+  return {modes_for(c.interface_x_m, c), modes_for(face_length_for(c), c)};
+}
+
 LinearFarField::LinearFarField(const LinearFarFieldConfig& config)
     : config_(validated(config)),
       far_(flume_config(config_.interface_x_m, config_)),
-      face_(flume_config(face_model_length_m(config_.depth_m, config_.valid_until_s, config_.gravity_m_per_s2),
-                         config_)) {
+      face_(flume_config(face_length_for(config_), config_)) {
   far_interface_gauge_ = far_.add_gauge(config_.interface_x_m, false);
   face_gauge_ = face_.add_gauge(0.0, false);
   far_mirror_gauge_ = far_.add_gauge(config_.interface_x_m - config_.inlet_gauge_distance_m, false);
@@ -68,8 +80,10 @@ double LinearFarField::returned_elevation_m() const {
 }
 
 void LinearFarField::set_state(const State& state) {
-  if (state.far.eta.size() != static_cast<std::size_t>(far_.mode_count()) ||
-      state.face.eta.size() != static_cast<std::size_t>(face_.mode_count())) {
+  const auto fits = [](const LinearFlume::State& st, const LinearFlume& f) {
+    return st.eta.size() == static_cast<std::size_t>(f.mode_count()) && st.psi.size() == st.eta.size();
+  };
+  if (!fits(state.far, far_) || !fits(state.face, face_)) {
     throw std::invalid_argument("LinearFarField::set_state: the state has " + std::to_string(state.far.eta.size()) +
                                 " + " + std::to_string(state.face.eta.size()) + " modes, this far field " +
                                 std::to_string(far_.mode_count()) + " + " + std::to_string(face_.mode_count()));

@@ -24,6 +24,8 @@
 
 #include "wavemaker/linear_flume.hpp"
 
+#include <utility>
+
 namespace coflume::wavemaker {
 
 struct LinearFarFieldConfig {
@@ -39,6 +41,9 @@ class LinearFarField {
  public:
   // Throws std::invalid_argument naming the field.
   explicit LinearFarField(const LinearFarFieldConfig& config);
+  // The mode counts of the far field and the face model this configuration builds, without building
+  // them (the face model is at least 10 d longer than the inlet gauge's distance).
+  static std::pair<int, int> mode_counts(const LinearFarFieldConfig& config);
 
   // Advance by dt_s with the real paddle's velocity u and the inlet's velocity u_inlet held.
   void step(double paddle_velocity_m_per_s, double inlet_velocity_m_per_s, double dt_s);

@@ -223,17 +223,19 @@ void PistonController::set_state(std::span<const std::byte> in) {
   get(in, t);
   std::vector<double> y(n);
   for (double& v : y) get(in, v);
-  double meas, incident = 0.0, held, pos, vel, tgt, lp, lv, es, eo;
+  double meas, input_target = 0.0, held, pos, vel, tgt, lp, lv, es, eo;
   std::uint8_t ea, sa, aa;
   long ss, as;
   get(in, meas);
-  if (version >= 2) get(in, incident);
+  if (version >= 2) get(in, input_target);
   get(in, held); get(in, pos); get(in, vel); get(in, tgt); get(in, lp); get(in, lv);
   get(in, ea); get(in, es); get(in, eo); get(in, sa); get(in, aa); get(in, ss); get(in, as);
   if (!in.empty()) throw std::invalid_argument("wavemaker: controller state bytes are longer than expected");
+  if (input_target != 0.0 && !config_.target_from_input)
+    throw std::invalid_argument("wavemaker: the state holds a target input, this controller takes none (target_from_input)");
   time_s_ = t;
   std::copy(y.begin(), y.end(), y_.begin());
-  measured_m_ = meas; input_target_m_ = incident; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
+  measured_m_ = meas; input_target_m_ = input_target; held_error_m_ = held; position_m_ = pos; velocity_m_per_s_ = vel; target_elevation_m_ = tgt;
   last_position_ = lp; last_velocity_ = lv;
   event_ = {ea != 0, es, eo};
   stroke_active_ = sa != 0; accel_active_ = aa != 0;

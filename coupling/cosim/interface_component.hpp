@@ -52,6 +52,10 @@ class InterfaceComponent final : public Component {
   explicit InterfaceComponent(InterfaceComponentConfig config, std::string model_name = "coflume_hybrid_interface");
   ~InterfaceComponent() override;
 
+  // The inlet controller the component builds from `base`: target_from_input, no generation, the far
+  // field's depth, gravity and inlet gauge distance.
+  static wavemaker::PistonControllerConfig inlet_configuration(wavemaker::PistonControllerConfig base,
+                                                               const wavemaker::LinearFarFieldConfig& far);
   const wavemaker::LinearFarField& far_field() const { return far_; }
   const wavemaker::PistonController& inlet() const { return *inlet_; }
   const InterfaceComponentConfig& config() const { return config_; }

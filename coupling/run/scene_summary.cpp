@@ -3,13 +3,14 @@
 #include "coupling/scene/hybrid_cut.hpp"
 #include "sph/core/rate_evaluation.hpp"
 #include "sph/fluid.hpp"
+#include "sph/setup/particle_estimate.hpp"
 #include "wavemaker/absorption_experiment.hpp"
 #include "wavemaker/linear_far_field.hpp"
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <cmath>
 #include <omp.h>
@@ -80,15 +81,15 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
   s.estimated_wall_s = particles > 0.0 ? s.estimated_steps * particles / s.assumed_particle_steps_per_s : 0.0;
   if (scene.fluid == "hybrid") {
     const scene::Scene whole = scene::whole_flume_scene(scene);
-    s.whole_flume_particles = static_cast<double>(scene::build_fluid_setup(whole).particles.size());
-    const wavemaker::LinearFarField far({.depth_m = scene.hybrid.far_depth_m,
-                                         .interface_x_m = scene.hybrid.interface_x_m,
-                                         .modes_per_depth = scene.hybrid.modes_per_depth,
-                                         .valid_until_s = scene.end_time_s,
-                                         .inlet_gauge_distance_m = scene.hybrid.inlet_gauge_distance_m,
-                                         .gravity_m_per_s2 = scene.physics.gravity_m_s2});
-    s.far_field_modes = far.far_field().mode_count();
-    s.face_model_modes = far.face_model().mode_count();
+    // Built (an exact count) when the estimate is modest; a whole flume too large to build is estimated.
+    const double estimate = sph::estimate_particles(whole.geometry, whole.d0_m, whole.physics).total();
+    s.whole_flume_estimated = estimate > kWholeFlumeBuildLimit;
+    s.whole_flume_particles =
+        s.whole_flume_estimated ? estimate : static_cast<double>(scene::build_fluid_setup(whole).particles.size());
+    std::tie(s.far_field_modes, s.face_model_modes) = wavemaker::LinearFarField::mode_counts(
+        {.depth_m = scene.hybrid.far_depth_m, .interface_x_m = scene.hybrid.interface_x_m,
+         .modes_per_depth = scene.hybrid.modes_per_depth, .valid_until_s = scene.end_time_s,
+         .inlet_gauge_distance_m = scene.hybrid.inlet_gauge_distance_m, .gravity_m_per_s2 = scene.physics.gravity_m_s2});
   }
   return s;
 }
@@ -102,7 +103,8 @@ namespace {
 double shortest_generated_period_s(const scene::Scene& scene) {
   if (!scene.controller) return std::numeric_limits<double>::quiet_NaN();
   const auto& g = scene.controller->generation;
-  if (g.signal == "regular" || g.signal == "regular_second_order") return g.period_s;
+  if (g.signal == "regular") return g.period_s;
+  if (g.signal == "regular_second_order") return 0.5 * g.period_s;  // its second harmonic
   if (g.signal == "jonswap" || g.signal == "pierson_moskowitz")
     return std::isfinite(g.max_frequency_hz) ? 1.0 / g.max_frequency_hz : g.peak_period_s / 3.0;
   return std::numeric_limits<double>::quiet_NaN();
@@ -159,8 +161,8 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
                        "model {} modes), SPH behind the inlet at x = {:g} m\n",
                        h.interface_x_m, h.far_depth_m, s.far_field_modes, s.face_model_modes,
                        scene.geometry.paddle.rest_x_m);
-    out += fmt::format("                the whole flume in SPH: {:.0f} particles; the hybrid saves {:.0f} ({:.2f} times "
-                       "fewer)\n",
+    out += fmt::format("                the whole flume in SPH: {}{:.0f} particles; the hybrid saves {:.0f} ({:.2f} times "
+                       "fewer)\n", s.whole_flume_estimated ? "about " : "",
                        s.whole_flume_particles, s.whole_flume_particles - static_cast<double>(total),
                        total ? s.whole_flume_particles / static_cast<double>(total) : 0.0);
     if (const double t = shortest_generated_period_s(scene); scene.coupling.communication_step == "fixed" &&

@@ -10,6 +10,10 @@
 
 namespace coflume::run {
 
+// The largest whole flume `flume check` builds to count what a hybrid scene saves (about 1 GB at peak);
+// a larger one is estimated.
+inline constexpr double kWholeFlumeBuildLimit = 2e6;
+
 struct SceneSummary {
   std::size_t fluid_particles = 0, wall_particles = 0, paddle_particles = 0;
   std::vector<std::string> active_physics;
@@ -26,6 +30,7 @@ struct SceneSummary {
   // The hybrid fluid: the particles the same scene builds as the whole flume in SPH, and the far
   // field's mode counts.
   double whole_flume_particles = 0.0;
+  bool whole_flume_estimated = false;  // above kWholeFlumeBuildLimit: sph::estimate_particles, not built
   int far_field_modes = 0, face_model_modes = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "coupling/scene/hybrid_cut.hpp"
 
 #include "coupling/scene/scene_error.hpp"
+#include "coupling/cosim/interface_component.hpp"
 #include "coupling/scene/section.hpp"
 #include "wavemaker/linear_far_field.hpp"
 
@@ -78,7 +79,8 @@ std::vector<std::vector<sph::Vec2>> clip_polyline(const std::vector<sph::Vec2>& 
 }
 
 bool probe_in_front(const ProbeRequest& p, double interface_x) {
-  if (p.kind == "point_pressure" || p.kind == "surface_elevation") return p.x_m < interface_x;
+  if (p.kind == "surface_elevation") return p.x_m <= interface_x;  // the far field reaches x_i
+  if (p.kind == "point_pressure") return p.x_m < interface_x;
   if (p.kind == "run_up") return std::min(p.from_m.x(), p.to_m.x()) < interface_x;
   for (const auto& v : p.region_m)
     if (v.x() < interface_x) return true;
@@ -94,6 +96,10 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
     fail(ctx, root["geometry"], "geometry.paddle", "the hybrid fluid needs a geometry.paddle (the far field's paddle)");
   const double xp = s.geometry.paddle.rest_x_m;
   const double d0 = s.d0_m;
+  if (!(xp + h.interface_x_m < s.geometry.domain.x_max_m))
+    fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+         fmt::format("expected the interface inside the domain: paddle at x = {:g} m, domain to x = {:g} m", xp,
+                     s.geometry.domain.x_max_m));
   const long n = std::lround(h.interface_x_m / d0);
   if (n < 1) fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m", fmt::format("expected at least d0 = {:g} m", d0));
   h.interface_x_m = static_cast<double>(n) * d0;
@@ -113,6 +119,23 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
                              *bed, x, *bed0)
                : fmt::format("expected the interface inside the water: no fill at x = {:g} m", x));
   }
+  // Every fill vertex and wall point in front of the interface lies on that bed or above the water: a
+  // bar or step narrower than the samples, or a structure drawn as a wall, would be lost to the far field.
+  const auto off_bed = [&](const sph::Vec2& p) {
+    return p.x() > xp && p.x() < xi && p.y() < s.still_water_level_m && std::abs(p.y() - *bed0) > 0.5 * d0;
+  };
+  for (std::size_t i = 0; i < s.geometry.fills.size(); ++i)
+    for (const auto& p : s.geometry.fills[i].polygon)
+      if (off_bed(p))
+        fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+             fmt::format("expected the interface over the flat bed in front of the paddle: fill '{}' has a vertex at "
+                         "({:g}, {:g}) m, off the bed at z = {:g} m", s.geometry.fills[i].name, p.x(), p.y(), *bed0));
+  for (const auto& w : s.geometry.walls)
+    for (const auto& p : w.points)
+      if (off_bed(p))
+        fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+             fmt::format("expected no structure in front of the interface (the far field is a flat-bed flume): wall "
+                         "'{}' has a point at ({:g}, {:g}) m, off the bed at z = {:g} m", w.name, p.x(), p.y(), *bed0));
   h.far_depth_m = s.still_water_level_m - *bed0;
   if (!(h.far_depth_m > 0.0))
     fail(ctx, root["still_water_level_m"], "still_water_level_m", "expected the still water above the bed at the paddle");
@@ -121,7 +144,7 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   const double kappa_max = h.modes_per_depth / h.far_depth_m;
   const double face_m = wavemaker::face_model_length_m(h.far_depth_m, s.end_time_s, s.physics.gravity_m_s2);
   const double modes = std::ceil(kappa_max * face_m / std::numbers::pi) + std::ceil(kappa_max * h.interface_x_m / std::numbers::pi);
-  if (modes > kMaxFarFieldModes)
+  if (!(modes <= kMaxFarFieldModes))
     fail(ctx, root["end_time_s"], "end_time_s",
          fmt::format("expected an end time the hybrid far field can hold: {:.3g} modes for end_time_s = {:g} s (the face model is "
                      "{:.3g} m long, 0.5 sqrt(g d) t_end + 10 d, at hybrid.modes_per_depth = {:g}); at most {:g}",
@@ -144,6 +167,10 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
     if (!probe_in_front(p, xi)) {
       near.push_back(p);
     } else if (p.kind == "surface_elevation") {
+      for (const char* own : {"paddle_gauge", "incident", "returned", "inlet"})
+        if (p.name == own)
+          fail(ctx, root["probes"][i]["name"], key + ".name",
+               fmt::format("a far-field probe name other than '{}' (the interface's own eta_{}_m)", own, own));
       ProbeRequest far = p;
       far.x_m = p.x_m - xp;
       if (far.x_m < 0.0)
@@ -156,10 +183,29 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
                        xi, p.kind));
     }
   }
+  if (gauge && !(gauge->offset_m <= h.interface_x_m))
+    fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+         fmt::format("expected the paddle's absorption gauge '{}' ({:g} m in front of it) in the far field, before the "
+                     "interface",
+                     gauge->name, gauge->offset_m));
   if (h.inlet_gauge_distance_m == 0.0) h.inlet_gauge_distance_m = gauge ? gauge->offset_m : 0.0;
   if (!(h.inlet_gauge_distance_m < h.interface_x_m))
     fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
          fmt::format("expected less than interface_x_m = {:g} m", h.interface_x_m));
+  // The inlet's absorber as the interface will build it: its own checks, here, so that `flume check`
+  // refuses what the run would.
+  wavemaker::PistonControllerConfig inlet_controller;
+  inlet_controller.absorption = h.inlet.absorption;
+  inlet_controller.drift = h.inlet.drift;
+  inlet_controller.solver = h.inlet.solver;
+  try {
+    const wavemaker::PistonController check(cosim::InterfaceComponent::inlet_configuration(
+        inlet_controller, {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
+                           .valid_until_s = s.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
+                           .gravity_m_per_s2 = s.physics.gravity_m_s2}));
+  } catch (const std::invalid_argument& e) {
+    fail(ctx, hn["inlet"], "hybrid.inlet", e.what());
+  }
   ProbeRequest inlet;
   inlet.name = "inlet_gauge";
   inlet.kind = "paddle_surface_elevation";
@@ -178,14 +224,33 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   std::vector<sph::WallPolyline> walls;
   for (const auto& w : g.walls) {
     const auto parts = clip_polyline(w.points, wall_cut);
-    for (std::size_t k = 0; k < parts.size(); ++k)
-      walls.push_back({k == 0 ? w.name : fmt::format("{}_{}", w.name, k + 1), parts[k]});
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const std::string name = k == 0 ? w.name : fmt::format("{}_{}", w.name, k + 1);
+      if (k > 0 && std::any_of(g.walls.begin(), g.walls.end(), [&](const auto& o) { return o.name == name; }))
+        fail(ctx, root["geometry"]["walls"], "geometry.walls",
+             fmt::format("wall names the cut at the interface can give its parts: wall '{}' falls into parts and "
+                         "'{}' is taken", w.name, name));
+      walls.push_back({name, parts[k]});
+    }
   }
   g.walls = std::move(walls);
+  for (std::size_t i = 0; i < s.physics.density.near_structures.size(); ++i) {
+    const std::string& n = s.physics.density.near_structures[i];
+    if (std::none_of(g.walls.begin(), g.walls.end(), [&](const auto& w) { return w.name == n; }))
+      fail(ctx, root["physics"]["density"]["near_structures"][i], fmt::format("physics.density.near_structures[{}]", i),
+           fmt::format("a wall the SPH near field keeps; '{}' lies wholly in front of the interface", n));
+  }
   std::vector<sph::FillRegion> fills;
   for (const auto& f : g.fills) {
     auto poly = clip_polygon(f.polygon, xi);
-    if (poly.size() >= 3) fills.push_back({f.name, std::move(poly), f.fill_level_m});
+    // A sliver (collinear points on the cut line) holds no lattice point: left out.
+    double twice_area = 0.0;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const sph::Vec2& a = poly[k];
+      const sph::Vec2& b = poly[(k + 1) % poly.size()];
+      twice_area += a.x() * b.y() - b.x() * a.y();
+    }
+    if (poly.size() >= 3 && std::abs(twice_area) >= 0.5 * d0 * d0) fills.push_back({f.name, std::move(poly), f.fill_level_m});
   }
   if (fills.empty()) fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m", "expected water behind the interface");
   g.fills = std::move(fills);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <numbers>
 
@@ -56,6 +57,36 @@ TEST(PistonController, StateFromAnotherConfigurationIsRejected) {
   EXPECT_THROW(b.set_state(a.get_state()), std::invalid_argument);
   std::vector<std::byte> junk(5);
   EXPECT_THROW(a.set_state(junk), std::invalid_argument);
+}
+
+// State version 2 added the target input (target_from_input, the hybrid fluid's inlet) after the
+// measured elevation; a version-1 state (the same bytes without it) still restores, and a state that holds
+// a target input is refused by a controller that takes none.
+TEST(PistonController, VersionOneStatesRestoreAndTargetInputsNeedATargetController) {
+  const auto cfg = seed_config();
+  PistonController a(cfg), b(cfg);
+  for (int n = 0; n < 100; ++n) { a.set_measured_elevation_m(fake_gauge(a.time_s())); a.do_step(a.time_s(), 0.013); }
+  std::vector<std::byte> v1 = a.get_state();
+  const std::uint32_t one = 1;
+  std::memcpy(v1.data() + 4, &one, sizeof one);
+  const std::size_t target_at = 12 + 8 + 8 * static_cast<std::size_t>(a.ode_state_count()) + 8;
+  v1.erase(v1.begin() + static_cast<std::ptrdiff_t>(target_at), v1.begin() + static_cast<std::ptrdiff_t>(target_at + 8));
+  b.set_state(v1);
+  EXPECT_EQ(b.get_state(), a.get_state());
+
+  auto inlet_cfg = seed_config();
+  inlet_cfg.generation.signal = "none";
+  inlet_cfg.target_from_input = true;
+  PistonController inlet(inlet_cfg);
+  inlet.set_target_elevation_m(0.01);
+  inlet.set_measured_elevation_m(0.0);
+  inlet.do_step(0.0, 0.013);
+  EXPECT_GT(inlet.paddle_velocity_m_per_s(), 0.0);  // the target pulls the inlet forward
+  auto plain_cfg = inlet_cfg;
+  plain_cfg.target_from_input = false;
+  PistonController plain(plain_cfg);
+  EXPECT_THROW(plain.set_state(inlet.get_state()), std::invalid_argument);
+  EXPECT_THROW(plain.set_target_elevation_m(0.01), std::logic_error);
 }
 
 TEST(PistonController, StrokeLimitHoldsAndWarnsOncePerEpisode) {
