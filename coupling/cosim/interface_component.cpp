@@ -1,4 +1,5 @@
 #include "coupling/cosim/interface_component.hpp"
+#include "coupling/cosim/linear_flume_state_bytes.hpp"
 #include "coupling/cosim/state_bytes.hpp"
 
 #include <fmt/format.h>
@@ -22,32 +23,6 @@ constexpr std::uint64_t kStateMagic = 0x4346484946414345ULL;  // "CFHIFACE"
 template <class T>
 T take(std::span<const std::uint8_t>& in) {
   return take_bytes<T>(in, "hybrid interface: state bytes are truncated");
-}
-
-void put_flume(std::vector<std::uint8_t>& out, const wavemaker::LinearFlume::State& s) {
-  put_bytes(out, s.mean_level_m);
-  put_bytes(out, s.paddle_m);
-  put_bytes(out, s.time_s);
-  put_bytes(out, static_cast<std::uint64_t>(s.eta.size()));
-  for (const auto* v : {&s.eta, &s.psi})
-    for (double x : *v) put_bytes(out, x);
-}
-
-wavemaker::LinearFlume::State take_flume(std::span<const std::uint8_t>& in, int expected_modes, const char* which) {
-  wavemaker::LinearFlume::State s;
-  s.mean_level_m = take<double>(in);
-  s.paddle_m = take<double>(in);
-  s.time_s = take<double>(in);
-  const auto modes = take<std::uint64_t>(in);
-  if (modes != static_cast<std::uint64_t>(expected_modes) || in.size() < 2 * modes * sizeof(double))
-    throw std::invalid_argument(fmt::format("hybrid interface: the saved {} has {} modes, this one {} (a far field "
-                                            "sized for another interface_x_m, depth or end time)",
-                                            which, modes, expected_modes));
-  for (auto* v : {&s.eta, &s.psi}) {
-    v->resize(modes);
-    for (double& x : *v) x = take<double>(in);
-  }
-  return s;
 }
 
 }  // namespace
@@ -165,8 +140,8 @@ std::vector<std::uint8_t> InterfaceComponent::do_get_state() const {
   put_bytes(out, kStateMagic);
   for (double v : {x_end_m_, u_end_m_s_, eta_inlet_m_, u_start_m_s_, inlet_u_start_m_s_}) put_bytes(out, v);
   const auto s = far_.state();
-  put_flume(out, s.far);
-  put_flume(out, s.face);
+  put_linear_flume_state(out, s.far);
+  put_linear_flume_state(out, s.face);
   const auto inlet = inlet_->get_state();
   put_bytes(out, static_cast<std::uint64_t>(inlet.size()));
   const std::size_t at = out.size();
@@ -181,8 +156,15 @@ void InterfaceComponent::do_set_state(std::span<const std::uint8_t> bytes) {
   double held[5];
   for (double& v : held) v = take<double>(bytes);
   wavemaker::LinearFarField::State s;
-  s.far = take_flume(bytes, far_.far_field().mode_count(), "far field");
-  s.face = take_flume(bytes, far_.face_model().mode_count(), "face model");
+  const auto flume = [&](int expected, const char* which) {
+    return take_linear_flume_state(bytes, expected, "hybrid interface: state bytes are truncated", [&](std::uint64_t saved) {
+      return fmt::format("hybrid interface: the saved {} has {} modes, this one {} (a far field sized for another "
+                         "interface_x_m, depth or end time)",
+                         which, saved, expected);
+    });
+  };
+  s.far = flume(far_.far_field().mode_count(), "far field");
+  s.face = flume(far_.face_model().mode_count(), "face model");
   const auto inlet_size = take<std::uint64_t>(bytes);
   if (bytes.size() != inlet_size) throw std::invalid_argument("hybrid interface: the inlet controller's state does not fit");
   inlet_->set_state(std::as_bytes(bytes));  // checks everything before it changes anything

@@ -1,4 +1,5 @@
 #include "coupling/cosim/linear_flume_component.hpp"
+#include "coupling/cosim/linear_flume_state_bytes.hpp"
 #include "coupling/cosim/state_bytes.hpp"
 
 #include <fmt/format.h>
@@ -93,10 +94,8 @@ std::vector<std::uint8_t> LinearFlumeComponent::do_get_state() const {
   const wavemaker::LinearFlume::State s = flume_.state();
   std::vector<std::uint8_t> out;
   put(out, kStateMagic);
-  for (double v : {u_start_m_s_, x_end_m_, u_end_m_s_, s.mean_level_m, s.paddle_m, s.time_s}) put(out, v);
-  put(out, static_cast<std::uint64_t>(s.eta.size()));
-  for (const auto* modes : {&s.eta, &s.psi})
-    for (double v : *modes) put(out, v);
+  for (double v : {u_start_m_s_, x_end_m_, u_end_m_s_}) put(out, v);
+  put_linear_flume_state(out, s);
   return out;
 }
 
@@ -105,19 +104,13 @@ void LinearFlumeComponent::do_set_state(std::span<const std::uint8_t> bytes) {
   if (take<std::uint64_t>(bytes) != kStateMagic)
     throw std::invalid_argument("linear flume surrogate: not a linear flume state");
   const double u_start = take<double>(bytes), x_end = take<double>(bytes), u_end = take<double>(bytes);
-  wavemaker::LinearFlume::State s;
-  s.mean_level_m = take<double>(bytes);
-  s.paddle_m = take<double>(bytes);
-  s.time_s = take<double>(bytes);
-  const auto modes = take<std::uint64_t>(bytes);
-  if (modes != static_cast<std::uint64_t>(flume_.mode_count()) || bytes.size() != 2 * modes * sizeof(double))
-    throw std::invalid_argument("linear flume surrogate: the state does not fit this flume (" +
-                                std::to_string(modes) + " modes saved, " +
-                                std::to_string(flume_.mode_count()) + " here)");
-  for (auto* v : {&s.eta, &s.psi}) {
-    v->resize(modes);
-    for (double& x : *v) x = take<double>(bytes);
-  }
+  const auto does_not_fit = [&](std::uint64_t saved) {
+    return "linear flume surrogate: the state does not fit this flume (" + std::to_string(saved) + " modes saved, " +
+           std::to_string(flume_.mode_count()) + " here)";
+  };
+  const wavemaker::LinearFlume::State s = take_linear_flume_state(
+      bytes, flume_.mode_count(), "linear flume surrogate: state is truncated", does_not_fit);
+  if (!bytes.empty()) throw std::invalid_argument(does_not_fit(s.eta.size()));
   flume_.set_state(s);
   u_start_m_s_ = u_start;
   x_end_m_ = x_end;

@@ -14,8 +14,11 @@ namespace coflume::cosim {
 template <class T>
 void put_bytes(std::vector<std::uint8_t>& out, const T& value) {
   static_assert(std::is_trivially_copyable_v<T>);
-  const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-  out.insert(out.end(), p, p + sizeof value);
+  // resize + memcpy rather than insert: GCC 12 reports insert's range copy as an overflow
+  // (-Wstringop-overflow, a false positive) once these calls are inlined.
+  const std::size_t at = out.size();
+  out.resize(at + sizeof value);
+  std::memcpy(out.data() + at, &value, sizeof value);
 }
 
 // Takes sizeof(T) bytes off the front of `in`; throws std::invalid_argument(truncated_message) when
