@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Fit a causal absorption filter G(s~)/sqrt(g/h) = N(s~)/D(s~), N(0) = D(0) = 1, deg N = deg D = order
-(2 or 4; s~ = s sqrt(h/g)), to the ideal gain omega/(c0 + i c_e) (gauge at the paddle, 400 evanescent
+(2 to 6; s~ = s sqrt(h/g)), to the ideal gain omega/(c0 + i c_e) (gauge at the paddle, 400 evanescent
 modes) over kh in [0.05, 2] (--kh-min, --kh-max change the band).
 
 Objective: the largest |R| on the band (120 points, whatever its width; docs/wavemaker.md section 2's
@@ -111,7 +111,7 @@ def fit(order, seeds, on=REFERENCE):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--order", type=int, default=4, choices=[2, 3, 4])
+    parser.add_argument("--order", type=int, default=4, choices=[2, 3, 4, 5, 6])
     parser.add_argument("--seeds", type=int, default=4, help="differential-evolution seeds 0..N-1 (best kept)")
     parser.add_argument("--kh-min", type=float, default=KH_MIN,
                         help="lower end of the kh band whose max |R| is minimised (120 points on the band; "

@@ -36,6 +36,15 @@ LinearFlumeConfig flume_config(double length_m, const LinearFarFieldConfig& c) {
 
 }  // namespace
 
+PistonControllerConfig inlet_controller_config(PistonControllerConfig c, const LinearFarFieldConfig& far) {
+  c.target_from_input = true;
+  c.generation.signal = "none";
+  c.depth_m = far.depth_m;
+  c.gauge_distance_m = far.inlet_gauge_distance_m;
+  c.gravity_m_per_s2 = far.gravity_m_per_s2;
+  return c;
+}
+
 double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2) {
   return 0.5 * std::sqrt(gravity_m_per_s2 * depth_m) * valid_until_s + 10.0 * depth_m;
 }

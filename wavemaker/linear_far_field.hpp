@@ -23,6 +23,7 @@
 // Cost per step: O(modes of F + modes of Z), Z growing with valid_until_s (2 sqrt(g d) per second).
 
 #include "wavemaker/linear_flume.hpp"
+#include "wavemaker/piston_controller.hpp"
 
 #include <utility>
 
@@ -86,5 +87,9 @@ class LinearFarField {
 // back before t (shallow-water speed, the fastest linear wave, plus 10 depths of margin for the
 // modal truncation's precursor).
 double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2);
+
+// The inlet's absorbing controller built from `base` (its absorption, drift and solver): the target
+// taken as an input (tau), no generation, the far field's depth, gravity and inlet gauge distance.
+PistonControllerConfig inlet_controller_config(PistonControllerConfig base, const LinearFarFieldConfig& far);
 
 }  // namespace coflume::wavemaker

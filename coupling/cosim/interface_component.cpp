@@ -27,16 +27,6 @@ T take(std::span<const std::uint8_t>& in) {
 
 }  // namespace
 
-wavemaker::PistonControllerConfig InterfaceComponent::inlet_configuration(wavemaker::PistonControllerConfig c,
-                                                                          const wavemaker::LinearFarFieldConfig& far) {
-  c.target_from_input = true;
-  c.generation.signal = "none";
-  c.depth_m = far.depth_m;
-  c.gauge_distance_m = far.inlet_gauge_distance_m;
-  c.gravity_m_per_s2 = far.gravity_m_per_s2;
-  return c;
-}
-
 ComponentDescription InterfaceComponent::make_description(const InterfaceComponentConfig& config,
                                                           std::string model_name) {
   ComponentDescription d{
@@ -62,7 +52,7 @@ ComponentDescription InterfaceComponent::make_description(const InterfaceCompone
 
 InterfaceComponent::InterfaceComponent(InterfaceComponentConfig config, std::string model_name)
     : Component(make_description(config, std::move(model_name))), config_(std::move(config)), far_(config_.far_field) {
-  config_.inlet = inlet_configuration(config_.inlet, config_.far_field);
+  config_.inlet = wavemaker::inlet_controller_config(config_.inlet, config_.far_field);
   inlet_ = std::make_unique<wavemaker::PistonController>(config_.inlet);
   const double xi = config_.far_field.interface_x_m;
   if (!(config_.paddle_gauge_distance_m >= 0.0 && config_.paddle_gauge_distance_m <= xi)) {

@@ -43,7 +43,7 @@ struct InterfaceComponentConfig {
   double paddle_gauge_distance_m = 0.0;  // the real paddle's absorption gauge
   bool paddle_gauge_moves = true;
   std::vector<FarFieldProbe> probes;
-  wavemaker::PistonControllerConfig inlet;  // target_from_input, depth and gauge distance set by the component
+  wavemaker::PistonControllerConfig inlet;  // built into wavemaker::inlet_controller_config
 };
 
 class InterfaceComponent final : public Component {
@@ -52,10 +52,6 @@ class InterfaceComponent final : public Component {
   explicit InterfaceComponent(InterfaceComponentConfig config, std::string model_name = "coflume_hybrid_interface");
   ~InterfaceComponent() override;
 
-  // The inlet controller the component builds from `base`: target_from_input, no generation, the far
-  // field's depth, gravity and inlet gauge distance.
-  static wavemaker::PistonControllerConfig inlet_configuration(wavemaker::PistonControllerConfig base,
-                                                               const wavemaker::LinearFarFieldConfig& far);
   const wavemaker::LinearFarField& far_field() const { return far_; }
   const wavemaker::PistonController& inlet() const { return *inlet_; }
   const InterfaceComponentConfig& config() const { return config_; }

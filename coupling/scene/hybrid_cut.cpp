@@ -1,7 +1,6 @@
 #include "coupling/scene/hybrid_cut.hpp"
 
 #include "coupling/scene/scene_error.hpp"
-#include "coupling/cosim/interface_component.hpp"
 #include "coupling/scene/section.hpp"
 #include "wavemaker/linear_far_field.hpp"
 
@@ -199,7 +198,7 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   inlet_controller.drift = h.inlet.drift;
   inlet_controller.solver = h.inlet.solver;
   try {
-    const wavemaker::PistonController check(cosim::InterfaceComponent::inlet_configuration(
+    const wavemaker::PistonController check(wavemaker::inlet_controller_config(
         inlet_controller, {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
                            .valid_until_s = s.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
                            .gravity_m_per_s2 = s.physics.gravity_m_s2}));
