@@ -3,6 +3,7 @@
 and measured in the modal flume), and the gain's magnitude and phase against the ideal gain.
 Usage: /usr/bin/python3 scripts/plot_controller.py DIR [TITLE]  -> DIR/controller.png"""
 import csv
+import math
 import os
 import sys
 
@@ -14,7 +15,8 @@ import matplotlib.pyplot as plt
 def read(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in (rows[0].keys() if rows else [])}
+    # An empty cell (diverged_at_s of a packet that did not diverge) reads as NaN.
+    return {k: [float(r[k]) if r[k] != "" else math.nan for r in rows] for k in (rows[0].keys() if rows else [])}
 
 
 def main():
@@ -26,7 +28,10 @@ def main():
     ax[0].plot(a["kh"], [100 * v for v in a["R_continuous"]], label="formula, continuous loop")
     ax[0].plot(a["kh"], [100 * v for v in a["R_with_hold"]], "--", label="formula with coupling hold")
     if m:
-        ax[0].plot(m["kh"], [100 * v for v in m["R_measured"]], "o", label="measured, modal flume packet")
+        stable = [(k, r) for k, r in zip(m["kh"], m["R_measured"]) if math.isfinite(r)]
+        ax[0].plot([k for k, _ in stable], [100 * r for _, r in stable], "o", label="measured, modal flume packet")
+        for i, k in enumerate(k for k, r in zip(m["kh"], m["R_measured"]) if not math.isfinite(r)):
+            ax[0].axvline(k, color="r", ls=":", label="packet diverged (loop unstable at this step)" if i == 0 else None)
     ax[0].set_ylabel("|R| [%]")
     ax[0].legend()
     ax[0].grid(True, alpha=0.3)

@@ -6,9 +6,10 @@
 #include "wavemaker/wave_spectrum.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -85,24 +86,40 @@ PacketExperimentResult run_packet_absorption(const PistonControllerConfig& contr
   const long steps = static_cast<long>(std::ceil(t_end / h));
   double x_prev = ctrl.paddle_position_m();
   double max_x = 0.0;
-  for (long n = 0; n < steps; ++n) {
-    const double t = static_cast<double>(n) * h;
-    ctrl.set_measured_elevation_m(flume.gauge_elevation_m(gauge));
-    ctrl.do_step(ctrl.time_s(), h);
-    (void)t;
-    const double x = ctrl.paddle_position_m();
-    flume.step((x - x_prev) / h, h);  // the paddle moves on the straight line between step ends
-    x_prev = x;
-    max_x = std::max(max_x, std::abs(x));
-  }
   PacketExperimentResult r{};
+  // Divergence is checked once a period (the energy sum is O(modes)) and when the solver fails.
+  const long check_every = std::max(1L, static_cast<long>(ex.steps_per_period));
+  auto grown = [&](double ratio) {
+    const double e = flume.wave_energy();
+    return !std::isfinite(e) || e > ratio * e_in;
+  };
+  for (long n = 0; n < steps; ++n) {
+    ctrl.set_measured_elevation_m(flume.gauge_elevation_m(gauge));
+    try {
+      ctrl.do_step(ctrl.time_s(), h);
+    } catch (const std::runtime_error&) {
+      if (!grown(1.0)) throw;
+      r.diverged = true;
+    }
+    if (!r.diverged) {
+      const double x = ctrl.paddle_position_m();
+      flume.step((x - x_prev) / h, h);  // the paddle moves on the straight line between step ends
+      x_prev = x;
+      max_x = std::max(max_x, std::abs(x));
+      r.diverged = ((n + 1) % check_every == 0) && grown(kDivergedEnergyRatio);
+    }
+    if (r.diverged) {
+      r.diverged_at_s = static_cast<double>(n + 1) * h;
+      break;
+    }
+  }
   r.kh = ex.kh;
   r.period_s = period;
   r.step_s = h;
   r.flume_length_m = length;
-  r.simulated_s = static_cast<double>(steps) * h;
+  r.simulated_s = r.diverged ? r.diverged_at_s : static_cast<double>(steps) * h;
   r.mode_count = modes;
-  r.measured = std::sqrt(flume.wave_energy() / e_in);
+  r.measured = r.diverged ? std::numeric_limits<double>::infinity() : std::sqrt(flume.wave_energy() / e_in);
   r.predicted = std::sqrt(weighted_r2 / weight_sum);
   r.predicted_carrier = analytic_reflection(ctrl, omega0, h);
   r.continuous_carrier = analytic_reflection(ctrl, omega0, 0.0);

@@ -36,8 +36,18 @@ struct PacketExperimentResult {
   double predicted_carrier;   // |R(omega_0)| with the coupling hold
   double continuous_carrier;  // |R(omega_0)| without hold (continuous-time loop)
   double max_paddle_excursion_m;
+  // The sampled loop diverged: the flume's wave energy passed kDivergedEnergyRatio times the packet's
+  // (or the controller's solver failed after it had grown past the packet's), and the run stopped
+  // there; measured is then +infinity and diverged_at_s the time.
+  bool diverged = false;
+  double diverged_at_s = 0.0;
 };
 
+// Energy gain at which a packet experiment stops as diverged: |R| = 100.
+inline constexpr double kDivergedEnergyRatio = 1e4;
+
+// Throws std::invalid_argument for a bad experiment, and what the controller throws when its solver
+// fails before the packet has grown (a solver failure after growth is reported as divergence).
 PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller,
                                              const PacketExperimentConfig& experiment);
 

@@ -146,7 +146,9 @@ void run_controller(ControllerOptions o) {
     const auto measured_path = std::filesystem::path(o.out_dir) / "controller_measured.csv";
     std::ofstream me(measured_path);
     if (!me) throw std::runtime_error("cannot write " + measured_path.string());
-    me << "kh,period_s,step_s,R_measured,R_predicted,R_carrier_with_hold,R_carrier_continuous,flume_length_m,modes\n";
+    me << "kh,period_s,step_s,R_measured,R_predicted,R_carrier_with_hold,R_carrier_continuous,flume_length_m,modes,"
+          "diverged_at_s\n";
+    int diverged = 0;
     if (!o.skip_surrogate) {
       for (int j = 0; j < o.kh_count; ++j) {
         const double kh = (o.kh_count == 1) ? o.kh_min : o.kh_min + (o.kh_max - o.kh_min) * j / (o.kh_count - 1);
@@ -155,12 +157,25 @@ void run_controller(ControllerOptions o) {
         ex.steps_per_period = o.steps_per_period;
         ex.modes_per_depth = o.modes_per_depth;
         const auto r = wavemaker::run_packet_absorption(cfg, ex);
-        me << fmt::format("{:.6f},{:.8g},{:.8g},{:.8f},{:.8f},{:.8f},{:.8f},{:.4f},{}\n", r.kh, r.period_s, r.step_s,
-                          r.measured, r.predicted, r.predicted_carrier, r.continuous_carrier, r.flume_length_m, r.mode_count);
-        std::cout << fmt::format("kh {:.3f}: |R| measured {:.5f}, predicted {:.5f}\n", r.kh, r.measured, r.predicted);
+        me << fmt::format("{:.6f},{:.8g},{:.8g},{:.8f},{:.8f},{:.8f},{:.8f},{:.4f},{},{}\n", r.kh, r.period_s, r.step_s,
+                          r.measured, r.predicted, r.predicted_carrier, r.continuous_carrier, r.flume_length_m, r.mode_count,
+                          r.diverged ? fmt::format("{:.4f}", r.diverged_at_s) : std::string());
+        if (r.diverged) {
+          ++diverged;
+          std::cout << fmt::format("kh {:.3f}: UNSTABLE: the sampled loop diverges at this step (the packet's energy "
+                                   "grew past {:g} times its own by t = {:.2f} s; predicted |R| {:.5f})\n",
+                                   r.kh, wavemaker::kDivergedEnergyRatio, r.diverged_at_s, r.predicted);
+        } else {
+          std::cout << fmt::format("kh {:.3f}: |R| measured {:.5f}, predicted {:.5f}\n", r.kh, r.measured, r.predicted);
+        }
       }
     }
     me.close();
+    if (diverged > 0) {
+      std::cout << fmt::format("{} of {} packets diverged: this design is unstable with a communication step of "
+                               "T/{:g}; the analytic |R| does not hold for it there\n",
+                               diverged, o.kh_count, o.steps_per_period);
+    }
 
     const auto script = find_script("plot_controller.py", o.plot_script);
     if (script.empty()) {

@@ -238,6 +238,32 @@ TEST(CliController, BadArgumentsExitNonZeroWithAMessageNamingTheOption) {
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
 }
 
+// A design whose sampled loop is unstable at the communication step: `flume controller` still writes
+// every file and exits 0, says UNSTABLE for the packet that diverged and writes its |R| as inf with
+// the time it diverged (the order-4 fit with the PI loop at 9.75 s folded at 1.3 s, at T/100, kh 2).
+TEST(CliController, AnUnstableDesignIsReportedPerPacketAndTheRunCompletes) {
+  const fs::path out = fresh_dir("unstable");
+  const auto r = run_flume("controller --depth-m 0.325 --rational-fit-order 4 --drift pi_position_loop "
+                           "--corner-period-s 9.75 --damping-ratio 1 --fold-period-s 1.3 --kh-min 0.6 --kh-max 2 "
+                           "--kh-count 2 --out " + out.string(),
+                           out / "log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream log(out / "log" / "stdout");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("kh 2.000: UNSTABLE"), std::string::npos) << text;
+  EXPECT_NE(text.find("1 of 2 packets diverged"), std::string::npos) << text;
+  std::ifstream csv(out / "controller_measured.csv");
+  std::string header, first, second;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "diverged_at_s");
+  EXPECT_EQ(first.back(), ',') << first;  // kh 0.6 is stable: no divergence time
+  EXPECT_NE(second.find(",inf,"), std::string::npos) << second;
+  EXPECT_GT(std::stod(second.substr(second.rfind(',') + 1)), 0.0) << second;
+  EXPECT_TRUE(fs::exists(out / "controller.png"));
+}
+
 // scripts/controller_sweep.py: the designs come back ranked by their spectrum-weighted K_r, each with
 // the K_r and drift `flume controller` reports for it alone; an unstable design ranks last; a bad
 // design table stops the sweep naming the file and line before anything runs.

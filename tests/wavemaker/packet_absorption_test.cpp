@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace coflume::wavemaker {
 namespace {
 
@@ -50,6 +52,34 @@ TEST(PacketAbsorption, PiDriftLoopAndGaugeDistanceAreInTheFormula) {
   const auto r = run_packet_absorption(c, e);
   EXPECT_NEAR(r.measured, r.predicted, 0.01);
   EXPECT_GT(r.predicted, 0.12);  // the strong loop really changes |R| (docs/theory.md section 3: 11.8 % at x_g = 0)
+}
+
+// A sampled loop that is unstable at the experiment's step stops as diverged (|R| infinite) instead of
+// running on until the controller's solver fails: the order-4 fit with a PI loop at 9.75 s folded at
+// 1.3 s grows at kh 2 with the hold at T/100 (docs/wavemaker.md section 8's sweep), and stays stable
+// at T/400, where the same packet comes back with the formula's |R|.
+TEST(PacketAbsorption, AnUnstableSampledLoopStopsAsDivergedAndAStableOneDoesNot) {
+  PistonControllerConfig c;
+  c.depth_m = 0.325;
+  c.absorption.rational_fit_order = 4;
+  c.drift.method = "pi_position_loop";
+  c.drift.corner_period_s = 9.75;
+  c.drift.damping_ratio = 1.0;
+  c.drift.fold_period_s = 1.3;
+  PacketExperimentConfig e;
+  e.kh = 2.0;
+  e.steps_per_period = 100.0;
+  const auto unstable = run_packet_absorption(c, e);
+  EXPECT_TRUE(unstable.diverged);
+  EXPECT_TRUE(std::isinf(unstable.measured));
+  EXPECT_GT(unstable.diverged_at_s, 0.0);
+  EXPECT_EQ(unstable.simulated_s, unstable.diverged_at_s);
+  EXPECT_TRUE(std::isfinite(unstable.predicted));  // the formula knows nothing of the sampled loop's poles
+  e.steps_per_period = 400.0;
+  e.modes_per_depth = 200.0;
+  const auto stable = run_packet_absorption(c, e);
+  EXPECT_FALSE(stable.diverged);
+  EXPECT_NEAR(stable.measured, stable.predicted, 0.005);
 }
 
 }  // namespace
