@@ -11,9 +11,11 @@ incident height is skipped: for a `flume replay` folder, which has the paddle's 
 
 Usage:
   /usr/bin/python3 scripts/semi_infinite_analyse.py RUN_DIR [--contrast RUN_DIR] [--flume build/flume]
-      [--period-s 1.3] [--target-height-m 0.10] [--from-s 10] [--png docs/img/semi_infinite_sph.png]
+      [--period-s 1.3] [--target-height-m 0.10] [--from-s 10] [--png PNG]
       [--paddle-only] [--stride-periods 1] [--title TEXT]
-Writes the PNG and RUN_DIR/semi_infinite_acceptance.json, and prints the verdict.
+Writes the PNG (default RUN_DIR/semi_infinite_acceptance.png; the docs' figure is made with --png
+docs/img/semi_infinite_sph.png, cases/semi_infinite_flume/README.md) and
+RUN_DIR/semi_infinite_acceptance.json, and prints the verdict.
 """
 import argparse
 import json
@@ -107,13 +109,14 @@ def main():
     p.add_argument("--target-height-m", type=float, default=0.10)
     p.add_argument("--from-s", type=float, default=10.0)
     p.add_argument("--depth-m", type=float, default=0.325)
-    p.add_argument("--png", default="docs/img/semi_infinite_sph.png")
+    p.add_argument("--png", help="the figure (default RUN_DIR/semi_infinite_acceptance.png)")
     p.add_argument("--paddle-only", action="store_true",
                    help="skip the incident height (a `flume replay` folder has no probes)")
     p.add_argument("--stride-periods", type=int, default=1,
                    help="periods between the starts of the two-period windows (1: every period)")
     p.add_argument("--title", default="Semi-infinite flume in SPH (H/d0 = 10): absorbing piston against a reflecting wall")
     a = p.parse_args()
+    png = a.png or os.path.join(a.run, "semi_infinite_acceptance.png")
 
     runs = [(a.run, "absorption on")] + ([(a.contrast, "absorption off")] if a.contrast else [])
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
@@ -137,10 +140,10 @@ def main():
     ax[0].legend(fontsize=8)
     ax[1].legend(fontsize=8)
     ax[0].set_title(a.title)
-    os.makedirs(os.path.dirname(a.png) or ".", exist_ok=True)
+    os.makedirs(os.path.dirname(png) or ".", exist_ok=True)
     fig.tight_layout()
-    fig.savefig(a.png, dpi=110)
-    print(f"wrote {a.png}")
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
 
 
 if __name__ == "__main__":
