@@ -34,6 +34,11 @@ LinearFlumeConfig flume_config(double length_m, const LinearFarFieldConfig& c) {
   return {c.depth_m, length_m, modes_for(length_m, c), c.gravity_m_per_s2};
 }
 
+double face_length_for(const LinearFarFieldConfig& c) {  // and at least 10 d beyond the inlet's gauge
+  return std::max(face_model_length_m(c.depth_m, c.valid_until_s, c.gravity_m_per_s2),
+                  c.inlet_gauge_distance_m + 10.0 * c.depth_m);
+}
+
 }  // namespace
 
 PistonControllerConfig inlet_controller_config(PistonControllerConfig c, const LinearFarFieldConfig& far) {
@@ -48,13 +53,6 @@ PistonControllerConfig inlet_controller_config(PistonControllerConfig c, const L
 double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2) {
   return 0.5 * std::sqrt(gravity_m_per_s2 * depth_m) * valid_until_s + 10.0 * depth_m;
 }
-
-namespace {
-double face_length_for(const LinearFarFieldConfig& c) {  // and at least 10 d beyond the inlet's gauge
-  return std::max(face_model_length_m(c.depth_m, c.valid_until_s, c.gravity_m_per_s2),
-                  c.inlet_gauge_distance_m + 10.0 * c.depth_m);
-}
-}  // namespace
 
 std::pair<int, int> LinearFarField::mode_counts(const LinearFarFieldConfig& config) {
   const LinearFarFieldConfig c = validated(config);

@@ -3,6 +3,7 @@
 #include "coupling/cosim/interface_component.hpp"
 #include "coupling/cosim/linear_flume_component.hpp"
 #include "coupling/cosim/sph_fluid_component.hpp"
+#include "coupling/scene/hybrid_cut.hpp"
 #include "coupling/scene/scene_error.hpp"
 
 #include <array>
@@ -196,13 +197,9 @@ class HybridSide final : public FluidSide {
       : near_(scene, threads, resume), request_(scene.hybrid) {
     const scene::HybridRequest& h = scene.hybrid;
     cosim::InterfaceComponentConfig c;
-    c.far_field = {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
-                   .valid_until_s = scene.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
-                   .gravity_m_per_s2 = scene.physics.gravity_m_s2};
+    c.far_field = scene::far_field_config(scene);
     columns_ = linear_probe_columns(h.far_probes, c.paddle_gauge_distance_m, c.probes);
-    c.inlet.absorption = h.inlet.absorption;
-    c.inlet.drift = h.inlet.drift;
-    c.inlet.solver = h.inlet.solver;
+    c.inlet = scene::inlet_controller_request(h.inlet);
     try {
       interface_ = std::make_unique<cosim::InterfaceComponent>(c);
     } catch (const std::invalid_argument& e) {

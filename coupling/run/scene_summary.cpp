@@ -8,15 +8,13 @@
 #include "wavemaker/linear_far_field.hpp"
 
 #include <fmt/format.h>
-
-#include <limits>
-#include <tuple>
-
-#include <cmath>
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <tuple>
 
 namespace coflume::run {
 
@@ -86,10 +84,8 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
     s.whole_flume_estimated = estimate > kWholeFlumeBuildLimit;
     s.whole_flume_particles =
         s.whole_flume_estimated ? estimate : static_cast<double>(scene::build_fluid_setup(whole).particles.size());
-    std::tie(s.far_field_modes, s.face_model_modes) = wavemaker::LinearFarField::mode_counts(
-        {.depth_m = scene.hybrid.far_depth_m, .interface_x_m = scene.hybrid.interface_x_m,
-         .modes_per_depth = scene.hybrid.modes_per_depth, .valid_until_s = scene.end_time_s,
-         .inlet_gauge_distance_m = scene.hybrid.inlet_gauge_distance_m, .gravity_m_per_s2 = scene.physics.gravity_m_s2});
+    std::tie(s.far_field_modes, s.face_model_modes) =
+        wavemaker::LinearFarField::mode_counts(scene::far_field_config(scene));
   }
   return s;
 }

@@ -2,7 +2,6 @@
 
 #include "coupling/scene/scene_error.hpp"
 #include "coupling/scene/section.hpp"
-#include "wavemaker/linear_far_field.hpp"
 
 #include <fmt/format.h>
 
@@ -193,15 +192,9 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
          fmt::format("expected less than interface_x_m = {:g} m", h.interface_x_m));
   // The inlet's absorber as the interface will build it: its own checks, here, so that `flume check`
   // refuses what the run would.
-  wavemaker::PistonControllerConfig inlet_controller;
-  inlet_controller.absorption = h.inlet.absorption;
-  inlet_controller.drift = h.inlet.drift;
-  inlet_controller.solver = h.inlet.solver;
   try {
-    const wavemaker::PistonController check(wavemaker::inlet_controller_config(
-        inlet_controller, {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
-                           .valid_until_s = s.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
-                           .gravity_m_per_s2 = s.physics.gravity_m_s2}));
+    const wavemaker::PistonController check(
+        wavemaker::inlet_controller_config(inlet_controller_request(h.inlet), far_field_config(s)));
   } catch (const std::invalid_argument& e) {
     fail(ctx, hn["inlet"], "hybrid.inlet", e.what());
   }
@@ -255,6 +248,21 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   g.fills = std::move(fills);
   g.domain.x_min_m += h.interface_x_m;
   g.paddle.rest_x_m = xi;
+}
+
+wavemaker::LinearFarFieldConfig far_field_config(const Scene& s) {
+  const HybridRequest& h = s.hybrid;
+  return {.depth_m = h.far_depth_m, .interface_x_m = h.interface_x_m, .modes_per_depth = h.modes_per_depth,
+          .valid_until_s = s.end_time_s, .inlet_gauge_distance_m = h.inlet_gauge_distance_m,
+          .gravity_m_per_s2 = s.physics.gravity_m_s2};
+}
+
+wavemaker::PistonControllerConfig inlet_controller_request(const HybridInletRequest& inlet) {
+  wavemaker::PistonControllerConfig c;
+  c.absorption = inlet.absorption;
+  c.drift = inlet.drift;
+  c.solver = inlet.solver;
+  return c;
 }
 
 Scene whole_flume_scene(const Scene& hybrid) {

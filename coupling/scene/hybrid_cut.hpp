@@ -3,6 +3,7 @@
 // SPH near field behind the interface and the linear far field in front of it.
 
 #include "coupling/scene/scene.hpp"
+#include "wavemaker/linear_far_field.hpp"
 
 namespace coflume::scene {
 
@@ -21,6 +22,12 @@ inline constexpr double kMaxFarFieldModes = 1e7;
 // the whole flume has behind its paddle, and the lattice stays the whole flume's. The whole flume is
 // kept in hybrid.whole_geometry. Throws SceneError naming the key.
 void cut_for_hybrid(Scene& scene, const LoadContext& ctx, const YAML::Node& root);
+
+// What a cut hybrid scene asks of the interface (coupling/cosim/interface_component.hpp): its far field
+// (depth, interface, modes, valid until the end time, inlet gauge, gravity) and the inlet controller's
+// absorption, drift and solver (wavemaker::inlet_controller_config adds the rest).
+wavemaker::LinearFarFieldConfig far_field_config(const Scene& hybrid);
+wavemaker::PistonControllerConfig inlet_controller_request(const HybridInletRequest& inlet);
 
 // The same scene as the whole flume in SPH (fluid sph, the whole geometry and probes): what the
 // hybrid saves is measured against it (flume check).
