@@ -10,7 +10,10 @@ has one and did not fail (`flume run --resume`: the same result as an uninterrup
 otherwise clears run/ and starts again, so the study is resumable, a stopped point loses at most the
 time since its last checkpoint (10 min of wall time by default), and points already done are skipped. The same lines go to
 STUDY/commands.txt and STUDY/slurm_array.sh (one array task per line), and `collect` reads the results
-the same way whichever ran them.
+the same way whichever ran them. STUDY/study.json keeps the settings the folder was planned with
+(--base, --partial-h, --partial-time, --end-time, --options-h, --snapshot-interval): a later plan, run or
+collect that leaves one out takes the folder's, and one that asks for another value is refused, since
+`run` re-plans the scenes before it starts them (one study folder per setting).
 
   accuracy_cost.py plan    --study DIR            # write scenes, commands.txt, slurm_array.sh
   accuracy_cost.py run     --study DIR --jobs N [--only NAME ...]
@@ -185,9 +188,58 @@ def write_layers(study, base_name, h_over_d0, snapshot_interval):
     return os.path.join(layers, below)
 
 
+# The settings that shape a study's scenes, with their defaults. A study folder keeps the ones it was
+# planned with in STUDY/study.json: `run` re-plans before it starts the points, and `collect` lists them,
+# so a later command that left --base out would otherwise rewrite the scenes with the seed's physics.
+STUDY_SETTINGS = {"base": "seed", "partial_h": RESOLUTIONS_PARTIAL, "partial_time": 0.1,
+                  "end_time": lnec_scene.END_TIME_S, "options_h": 10, "snapshot_interval": 0.5}
+STUDY_FILE = "study.json"
+
+
+def study_settings_on_disk(study):
+    """The settings a study folder was planned with: STUDY/study.json, else (a folder planned before the
+    file existed) the base its points' point.json files name; {} for a new folder."""
+    path = os.path.join(study, STUDY_FILE)
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    bases = set()
+    if os.path.isdir(study):
+        for name in sorted(os.listdir(study)):
+            pj = os.path.join(study, name, "point.json")
+            if os.path.exists(pj):
+                with open(pj) as f:
+                    bases.add(json.load(f).get("base", "seed"))
+    return {"base": bases.pop()} if len(bases) == 1 else {}
+
+
+def settle_study_settings(args):
+    """Fills every setting of STUDY_SETTINGS that the command line left out (None) from the study folder,
+    else the default; refuses one given with another value than the folder's (one folder per setting)."""
+    study = os.path.abspath(args.study)
+    on_disk = study_settings_on_disk(study)
+    source = os.path.join(study, STUDY_FILE) if os.path.exists(os.path.join(study, STUDY_FILE)) \
+        else os.path.join(study, "*/point.json")
+    for key, default in STUDY_SETTINGS.items():
+        given = getattr(args, key, None)
+        if key in on_disk:
+            held = on_disk[key]
+            same = sorted(given) == sorted(held) if key == "partial_h" and given is not None else given == held
+            if given is not None and not same:
+                flag = "--" + key.replace("_", "-")
+                raise SystemExit(f"{source}: the study was planned with {key} = {held!r}; this command asks for "
+                                 f"{flag} {given!r}. A study folder keeps its settings: leave {flag} out, "
+                                 f"or use another --study folder")
+            setattr(args, key, held)
+        else:
+            setattr(args, key, default if given is None else given)
+
+
 def plan(args):
     study = os.path.abspath(args.study)
     os.makedirs(study, exist_ok=True)
+    settings = {k: getattr(args, k, v) for k, v in STUDY_SETTINGS.items()}
+    write_if_changed(os.path.join(study, STUDY_FILE), json.dumps(settings, indent=1) + "\n")
     flume = os.path.abspath(args.flume)
     cmds = []
     tops = {}   # H/d0 -> the top layer file of the base at that resolution, written once
@@ -807,18 +859,18 @@ def main():
     ap.add_argument("--max-wall", type=float, default=0.0,
                     help="stop each point after this many wall seconds (throughput probe; 0: no limit)")
     ap.add_argument("--only", nargs="*", help="plan, run or collect only these points")
-    ap.add_argument("--end-time", type=float, default=lnec_scene.END_TIME_S,
+    ap.add_argument("--end-time", type=float,
                     help="simulated seconds of the full points (default: the case's 12 s; shorter for a smoke "
                          "test of the study's machinery, e.g. the Slurm test)")
-    ap.add_argument("--options-h", type=int, default=10, help="H/d0 of the options sweep")
-    ap.add_argument("--base", choices=sorted(BASES), default="seed",
-                    help="physics of the resolution points and base of the options (seed: the study's own; "
-                         "one study folder per base)")
-    ap.add_argument("--partial-time", type=float, default=0.1, help="simulated seconds of the partial points")
-    ap.add_argument("--partial-h", type=int, nargs="*", default=RESOLUTIONS_PARTIAL,
+    ap.add_argument("--options-h", type=int, help="H/d0 of the options sweep (default 10)")
+    ap.add_argument("--base", choices=sorted(BASES),
+                    help="physics of the resolution points and base of the options (default seed: the study's "
+                         "own; one study folder per base)")
+    ap.add_argument("--partial-time", type=float, help="simulated seconds of the partial points (default 0.1)")
+    ap.add_argument("--partial-h", type=int, nargs="*",
                     help="the H/d0 of the resolution points run for --partial-time only (default: 60; "
                          "none given: every resolution point runs the full time, e.g. the seed case in full)")
-    ap.add_argument("--snapshot-interval", type=float, default=0.5)
+    ap.add_argument("--snapshot-interval", type=float, help="snapshot interval of the scenes [s] (default 0.5)")
     ap.add_argument("--flume", default=default_flume(),
                     help="the flume the points run (default: the build tree's, else the one on PATH)")
     ap.add_argument("--slurm-time", default="48:00:00")
@@ -826,6 +878,7 @@ def main():
     ap.add_argument("--store", help="result store read and updated by collect (default with --doc: "
                                     "accuracy_cost_<base>_results.json beside the page; 'none': no store)")
     a = ap.parse_args()
+    settle_study_settings(a)
     {"plan": plan, "run": run, "collect": collect}[a.action](a)
 
 

@@ -3,7 +3,8 @@
 `flume check` accepts, the options (composed by flume from scripts/accuracy_study.yaml)
 change only the section they name, a kernel option keeps the gradient correction while a density model
 replaces the base's, the result store's merge rules, and a
-point's command skipping, resuming or restarting its run as its folder says (run: /usr/bin/python3
+point's command skipping, resuming or restarting its run as its folder says, a study folder keeping the
+settings it was planned with (run: /usr/bin/python3
 scripts/accuracy_cost_selftest.py FLUME; exits non-zero on failure)."""
 import argparse
 import json
@@ -218,6 +219,43 @@ def planned_scenes_pass_check(flume):
                 check(r.returncode == 0, f"{base}/{name}: flume check exit {r.returncode}: {r.stderr.strip()[-300:]}")
 
 
+def study_settings_rules(flume):
+    """A study folder keeps the settings it was planned with: a later command that leaves --base or
+    --partial-h out gets the folder's (run re-plans, so the seed's physics would otherwise replace the
+    planned base), one that asks for another value is refused, and a folder planned before study.json
+    existed is known by its points' base."""
+    def cli(study, *extra):
+        a = argparse.Namespace(study=study, base=None, partial_h=None, partial_time=None, end_time=None,
+                               options_h=None, snapshot_interval=None, flume=flume, threads=1,
+                               slurm_time="1:00:00", only=["res_H60"])
+        for k, v in extra:
+            setattr(a, k, v)
+        ac.settle_study_settings(a)
+        return a
+    with tempfile.TemporaryDirectory() as tmp:
+        study = os.path.join(tmp, "study")
+        ac.plan(cli(study, ("base", "repulsive_corrected"), ("partial_h", [])))
+        again = cli(study)
+        check(again.base == "repulsive_corrected" and again.partial_h == [],
+              f"a command without --base or --partial-h takes the folder's: {again.base} {again.partial_h}")
+        ac.plan(again)
+        p = json.load(open(os.path.join(study, "res_H60", "point.json")))
+        check(p["base"] == "repulsive_corrected" and p["end_time_s"] == 12.0,
+              f"re-planning without the flags keeps the point's base and full time: {p['base']} {p['end_time_s']}")
+        for key, value in (("base", "seed"), ("partial_h", [60]), ("end_time", 1.0)):
+            try:
+                cli(study, (key, value))
+                check(False, f"another {key} than the folder's is refused")
+            except SystemExit as e:
+                check(ac.STUDY_FILE in str(e) and key in str(e), f"the refusal names the file and the key: {e}")
+        legacy = os.path.join(tmp, "legacy")
+        os.makedirs(os.path.join(legacy, "res_H10"))
+        with open(os.path.join(legacy, "res_H10", "point.json"), "w") as f:
+            json.dump({"base": "dynamic_corrected"}, f)
+        check(cli(legacy).base == "dynamic_corrected", "a folder without study.json is known by its points' base")
+        check(cli(os.path.join(tmp, "new")).base == "seed", "a new folder gets the default base")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("flume")
@@ -225,6 +263,7 @@ def main():
     composition_rules(os.path.abspath(a.flume))
     store_rules()
     point_command_states()
+    study_settings_rules(os.path.abspath(a.flume))
     planned_scenes_pass_check(os.path.abspath(a.flume))
     if failures:
         print(f"{len(failures)} failure(s)")
