@@ -24,7 +24,10 @@ struct PacketExperimentConfig {
   double kh = 1.0;                         // carrier k0 h, > 0
   double steps_per_period = 100.0;         // communication step T / steps_per_period
   double packet_sigma_wavelengths = 2.0;   // envelope standard deviation / L
-  double modes_per_depth = 100.0;          // kappa_max d of the flume (>= 80 for a gauge at the paddle)
+  // kappa_max d of the flume. The near field at a gauge on the paddle converges slowly with it: a
+  // design with a high gain at high frequency (the order-4 fit with a folded drift loop) diverges at
+  // 100 whatever the step and is stable, within 0.005 of the formula, from 150 on.
+  double modes_per_depth = 200.0;
   double amplitude_m = 0.01;               // carrier amplitude (linear: any)
 };
 

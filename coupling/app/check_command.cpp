@@ -27,7 +27,8 @@ void register_check_command(CLI::App& app) {
   add_max_memory_option(*cmd, *max_memory);
   cmd->add_flag("--no-timing", *no_timing,
                 "do not step the scene to time it (half a second, or 3 steps where a step takes longer); "
-                "estimate from the benchmark's throughput for this CPU's lanes instead");
+                "estimate from the benchmark's throughput for this CPU's lanes instead, and do not measure "
+                "the sampled absorption loop of a fixed communication step");
   auto settings = std::make_shared<std::vector<std::string>>();
   add_set_option(*cmd, *settings);
   auto resolved = std::make_shared<bool>(false);
@@ -46,7 +47,7 @@ void register_check_command(CLI::App& app) {
       }
       const scene::Scene s = scene::load_scene(*scene_path, scene_settings(*settings));
       if (s.fluid == "linear") {   // the modal surrogate: nothing to build or time
-        std::cout << run::format_linear_summary(s);
+        std::cout << run::format_linear_summary(s, run::sampled_loop_lines(s, !*no_timing));
         set_exit_code(0);
         return;
       }
@@ -54,7 +55,7 @@ void register_check_command(CLI::App& app) {
       run::TimingBudget timing;
       if (*no_timing) timing.max_steps = 0;
       const run::SceneSummary summary = run::summarise_scene(s, *threads, timing);
-      std::cout << run::format_summary(s, summary);
+      std::cout << run::format_summary(s, summary, run::sampled_loop_lines(s, !*no_timing));
       set_exit_code(0);
     } catch (const scene::SceneError& e) {
       std::cerr << "flume check: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 #include "sph/setup/particle_estimate.hpp"
 #include "wavemaker/absorption_experiment.hpp"
 #include "wavemaker/linear_far_field.hpp"
+#include "wavemaker/linear_wave_theory.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
 
@@ -92,8 +94,6 @@ SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudge
 
 namespace {
 
-// The controller line and, for an absorbing controller with a wave of known frequency, what its
-// absorption gives at that wave (wavemaker::check_absorption) and a warning outside its band.
 // The shortest period the scene's controller generates: a regular wave's, a spectrum's highest component
 // (default 3 f_p); NaN without a built-in controller or for a paddle file.
 double shortest_generated_period_s(const scene::Scene& scene) {
@@ -106,6 +106,8 @@ double shortest_generated_period_s(const scene::Scene& scene) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// The controller line and, for an absorbing controller with a wave of known frequency, what its
+// absorption gives at that wave (wavemaker::check_absorption) and a warning outside its band.
 std::string controller_lines(const scene::Scene& scene) {
   if (!scene.controller) return "";
   const auto& c = *scene.controller;
@@ -124,9 +126,81 @@ std::string controller_lines(const scene::Scene& scene) {
   return out;
 }
 
+// The communication step where the scene fixes it (coupling.step_s, or the modal flume's
+// linear.max_step_s, which it follows); NaN where the loop follows the SPH fluid's own step.
+double fixed_loop_step_s(const scene::Scene& scene) {
+  if (scene.coupling.communication_step == "fixed") return scene.coupling.step_s;
+  if (scene.fluid == "linear") return scene.linear.max_step_s;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The sampled loop (the explicit coupling at a fixed communication step) measured by packet experiments
+// in the modal flume (wavemaker::run_packet_absorption) at that step: at the generated wave's kh (both
+// ends of a spectrum's band) and at kh = 2, where the instabilities of the hold were found
+// (docs/wavemaker.md: a packet at low kh may leave the loop's growing mode unexcited until it is
+// gone). A packet is run where its period is at most kMaxMeasuredStepsPerPeriod steps; at finer steps
+// the loop is left as the continuous one and a packet would cost seconds.
+constexpr double kMaxMeasuredStepsPerPeriod = 2000.0;
+constexpr double kSampledLoopTopKh = 2.0;
+
 }  // namespace
 
-std::string format_linear_summary(const scene::Scene& scene) {
+std::string sampled_loop_lines(const scene::Scene& scene, bool measure) {
+  if (!scene.controller || scene.controller->absorption.filter == "none") return "";
+  const wavemaker::PistonControllerConfig& c = *scene.controller;
+  const double step = fixed_loop_step_s(scene);
+  if (!std::isfinite(step)) return "";   // the SPH fluid's own step: the continuous loop above
+  const char* key = scene.coupling.communication_step == "fixed" ? "coupling.step_s" : "linear_flume.max_step_s";
+  if (!measure) return fmt::format("sampled loop:   communication step {:g} s: not measured (--no-timing)\n", step);
+  std::vector<double> khs;
+  if (const auto check = wavemaker::check_absorption(c)) khs = {check->kh_lo, check->kh_hi};
+  khs.push_back(kSampledLoopTopKh);
+  std::sort(khs.begin(), khs.end());
+  khs.erase(std::unique(khs.begin(), khs.end(), [](double a, double b) { return std::abs(a - b) < 1e-3; }),
+            khs.end());
+  std::string measured, warnings;
+  for (const double kh : khs) {
+    const double omega = wavemaker::angular_frequency_rad_per_s(kh / c.depth_m, c.depth_m, c.gravity_m_per_s2);
+    const double steps_per_period = 2.0 * std::numbers::pi / omega / step;
+    if (steps_per_period > kMaxMeasuredStepsPerPeriod) continue;
+    wavemaker::PacketExperimentConfig e;
+    e.kh = kh;
+    e.steps_per_period = steps_per_period;
+    try {
+      const wavemaker::PacketExperimentResult r = wavemaker::run_packet_absorption(c, e);
+      if (r.diverged) {
+        warnings += fmt::format("WARNING:        the sampled loop is unstable at the communication step {:g} s "
+                                "(T/{:.0f} at kh {:.3g}): a packet's energy grew past {:.0e} times its own by t = "
+                                "{:.1f} s in the modal flume; shorten {}\n",
+                                step, steps_per_period, kh, wavemaker::kDivergedEnergyRatio, r.diverged_at_s, key);
+        measured += fmt::format("{}kh {:.3g} (T/{:.0f}) unstable", measured.empty() ? "" : ", ", kh, steps_per_period);
+        continue;
+      }
+      if (r.measured > 1.0) {
+        warnings += fmt::format("WARNING:        the sampled loop amplifies at the communication step {:g} s (T/{:.0f} "
+                                "at kh {:.3g}): the packet came back with |R| = {:.2f}, more energy than it brought "
+                                "(the continuous loop: {:.1f} %); shorten {}\n",
+                                step, steps_per_period, kh, r.measured, 100 * r.continuous_carrier, key);
+      }
+      {
+        measured += fmt::format("{}kh {:.3g} (T/{:.0f}) {:.1f} % ({:.1f} % predicted)", measured.empty() ? "" : ", ",
+                                kh, steps_per_period, 100 * r.measured, 100 * r.predicted);
+      }
+    } catch (const std::exception& ex) {
+      warnings += fmt::format("WARNING:        the sampled loop's packet at kh {:.3g} failed: {}\n", kh, ex.what());
+    }
+  }
+  if (measured.empty() && warnings.empty())
+    return fmt::format("sampled loop:   communication step {:g} s: finer than T/{:.0f} at kh {:.3g}, not measured\n",
+                       step, kMaxMeasuredStepsPerPeriod, khs.back());
+  return (measured.empty() ? "" : fmt::format("sampled loop:   |R| of packets in the modal flume (kappa_max d = {:g}) at "
+                                              "the communication step {:g} s: {}\n",
+                                              wavemaker::PacketExperimentConfig{}.modes_per_depth, step, measured)) +
+         warnings;
+}
+
+
+std::string format_linear_summary(const scene::Scene& scene, std::string_view sampled_loop) {
   const scene::LinearFlumeRequest& l = scene.linear;
   std::string out;
   out += fmt::format("scene:          {} ({})\n", scene.name, scene.source_file);
@@ -135,12 +209,13 @@ std::string format_linear_summary(const scene::Scene& scene) {
   out += fmt::format("time step:      at most {:g} s -> at least {:.0f} communication steps\n", l.max_step_s,
                      std::ceil(scene.end_time_s / l.max_step_s));
   out += controller_lines(scene);
+  out += sampled_loop;
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   return out;
 }
 
-std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
+std::string format_summary(const scene::Scene& scene, const SceneSummary& s, std::string_view sampled_loop) {
   std::string out;
   out += fmt::format("scene:          {} ({})\n", scene.name, scene.source_file);
   out += fmt::format("fluid:          {}, d0 = {:g} m, h = {:.5g} m, end time {:g} s\n", scene.fluid,
@@ -194,6 +269,7 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s) {
     out += "WARNING:        physics.pair_arithmetic: float is slower than double on this CPU (eight float lanes "
            "against the AVX-512 double columns: 0.73-0.81x measured, docs/performance_sph.md)\n";
   out += controller_lines(scene);
+  out += sampled_loop;
   out += fmt::format("probes:         {}\n", scene.probes.size());
   for (const auto& p : scene.probes) out += fmt::format("  {} ({})\n", p.name, p.kind);
   return out;

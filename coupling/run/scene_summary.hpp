@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace coflume::run {
@@ -44,8 +45,17 @@ struct TimingBudget {
 };
 
 SceneSummary summarise_scene(const scene::Scene& scene, int threads, TimingBudget timing = {});
-std::string format_summary(const scene::Scene& scene, const SceneSummary& summary);
+// sampled_loop: sampled_loop_lines' text, printed after the controller's lines.
+std::string format_summary(const scene::Scene& scene, const SceneSummary& summary,
+                           std::string_view sampled_loop = {});
 // `flume check` for a scene whose fluid is the modal linear flume (no particles to build).
-std::string format_linear_summary(const scene::Scene& scene);
+std::string format_linear_summary(const scene::Scene& scene, std::string_view sampled_loop = {});
+
+// `flume check` on an absorbing controller whose loop runs at a fixed communication step (coupling.step_s,
+// or the modal flume's linear.max_step_s): the |R| of packet experiments in the modal flume at that step
+// (wavemaker::run_packet_absorption) at the wave's kh and at kh 2, and a warning where the sampled
+// loop diverges. Empty without absorption or where the loop follows the SPH fluid's own step; with
+// measure false, one line saying it was not measured. Takes about a second per packet at T/1000.
+std::string sampled_loop_lines(const scene::Scene& scene, bool measure);
 
 }  // namespace coflume::run

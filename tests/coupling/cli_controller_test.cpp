@@ -240,17 +240,21 @@ TEST(CliController, BadArgumentsExitNonZeroWithAMessageNamingTheOption) {
 
 // A design whose sampled loop is unstable at the communication step: `flume controller` still writes
 // every file and exits 0, says UNSTABLE for the packet that diverged and writes its |R| as inf with
-// the time it diverged (the order-4 fit with the PI loop at 9.75 s folded at 1.3 s, at T/100, kh 2).
+// the time it diverged (the absorber study's sixth-order fit at T/100: kh 0.3 diverges, kh 0.6 does not;
+// tests/wavemaker/packet_absorption_test.cpp).
 TEST(CliController, AnUnstableDesignIsReportedPerPacketAndTheRunCompletes) {
   const fs::path out = fresh_dir("unstable");
-  const auto r = run_flume("controller --depth-m 0.325 --rational-fit-order 4 --drift pi_position_loop "
-                           "--corner-period-s 9.75 --damping-ratio 1 --fold-period-s 1.3 --kh-min 0.6 --kh-max 2 "
-                           "--kh-count 2 --out " + out.string(),
+  const auto r = run_flume("controller --depth-m 0.325 --filter user_rational --numerator "
+                           "1,2.8871888967894996,4.195145354529611,3.560933098706246,2.1760494060122664,"
+                           "0.7688844764680748,0.2888226770247949 --denominator 1,3.049186692877119,"
+                           "4.293487616139402,3.7822588986430885,1.9010346769572233,0.6980573769205394,"
+                           "0.08870060743089453 --drift none --kh-min 0.3 --kh-max 0.6 --kh-count 2 --out " +
+                               out.string(),
                            out / "log");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream log(out / "log" / "stdout");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("kh 2.000: UNSTABLE"), std::string::npos) << text;
+  EXPECT_NE(text.find("kh 0.300: UNSTABLE"), std::string::npos) << text;
   EXPECT_NE(text.find("1 of 2 packets diverged"), std::string::npos) << text;
   std::ifstream csv(out / "controller_measured.csv");
   std::string header, first, second;
@@ -258,9 +262,9 @@ TEST(CliController, AnUnstableDesignIsReportedPerPacketAndTheRunCompletes) {
   std::getline(csv, first);
   std::getline(csv, second);
   EXPECT_EQ(header.substr(header.rfind(',') + 1), "diverged_at_s");
-  EXPECT_EQ(first.back(), ',') << first;  // kh 0.6 is stable: no divergence time
-  EXPECT_NE(second.find(",inf,"), std::string::npos) << second;
-  EXPECT_GT(std::stod(second.substr(second.rfind(',') + 1)), 0.0) << second;
+  EXPECT_NE(first.find(",inf,"), std::string::npos) << first;
+  EXPECT_GT(std::stod(first.substr(first.rfind(',') + 1)), 0.0) << first;
+  EXPECT_EQ(second.back(), ',') << second;  // kh 0.6 is stable: no divergence time
   EXPECT_TRUE(fs::exists(out / "controller.png"));
 }
 
@@ -271,12 +275,17 @@ TEST(CliController, ControllerSweepRanksDesignsByTheirOwnReportsAndFlagsTheUnsta
   const fs::path out = fresh_dir("sweep");
   fs::create_directories(out);
   const fs::path table = out / "designs.csv";
-  std::ofstream(table) << "name,filter,rational-fit-order,drift,corner-period-s,damping-ratio,fold-period-s\n"
-                          "swg,shallow_water_gain,,pi_position_loop,,,\n"
-                          "g1,rational_fit,1,pi_position_loop,,,\n"
-                          "g4_folded,rational_fit,4,pi_position_loop,9.75,1.0,1.3\n";
+  // g6: the absorber study's sixth-order fit, whose sampled loop diverges at T/100 below kh 0.3
+  // (AnUnstableDesignIsReportedPerPacketAndTheRunCompletes); this sea's band starts at kh 0.22.
+  std::ofstream(table) << "name,filter,rational-fit-order,drift,numerator,denominator\n"
+                          "swg,shallow_water_gain,,pi_position_loop,,\n"
+                          "g1,rational_fit,1,pi_position_loop,,\n"
+                          "g6,user_rational,,none,\"1,2.8871888967894996,4.195145354529611,3.560933098706246,"
+                          "2.1760494060122664,0.7688844764680748,0.2888226770247949\",\"1,3.049186692877119,"
+                          "4.293487616139402,3.7822588986430885,1.9010346769572233,0.6980573769205394,"
+                          "0.08870060743089453\"\n";
   const std::string script = std::string(COFLUME_SOURCE_DIR) + "/scripts/controller_sweep.py";
-  const std::string common = " --depth-m 0.325 --jonswap-tp-s 1.3 --kh-count 2 --flume " + kFlume;
+  const std::string common = " --depth-m 0.325 --jonswap-tp-s 2.6 --kh-count 2 --flume " + kFlume;
   const int rc = std::system(("/usr/bin/python3 " + script + " " + table.string() + common + " --out " +
                               (out / "run").string() + " > " + (out / "log").string() + " 2>&1").c_str());
   ASSERT_EQ(WEXITSTATUS(rc), 0);
@@ -296,7 +305,7 @@ TEST(CliController, ControllerSweepRanksDesignsByTheirOwnReportsAndFlagsTheUnsta
     const nlohmann::json spectral = nlohmann::json::parse(js);
     EXPECT_NEAR(k_r.back(), spectral.at("K_r_with_hold").get<double>(), 1e-5 * k_r.back()) << cells.at(1);
   }
-  ASSERT_EQ(names, (std::vector<std::string>{"g1", "swg", "g4_folded"}));  // G1 6 %, swg 11 %, unstable last
+  ASSERT_EQ(names, (std::vector<std::string>{"g1", "swg", "g6"}));  // G1 3.2 %, swg 3.6 % with the hold, unstable last
   EXPECT_LT(k_r[0], k_r[1]);
 
   std::ofstream(out / "bad.csv") << "name,filter\ng1,rational_fit\ng1,shallow_water_gain\n";

@@ -170,6 +170,51 @@ TEST(FlumeCommand, CheckReportsTheAbsorptionAtTheWaveAndWarnsOutsideTheFiltersBa
   EXPECT_NE(text.find("WARNING:        the wave's kh 0.678-2.52 leaves the band"), std::string::npos) << text;
 }
 
+// `flume check` of a scene whose loop runs at a fixed communication step measures that sampled loop
+// with packets in the modal flume and warns where it diverges; the oracle is the scene's own run. The
+// semi-infinite linear flume (G1 at T/100) is stable and says so with its |R|; the absorber study's
+// sixth-order fit with a 5.6 s wave at T/100 (dt = 0.056 s) is reported unstable, and running that
+// scene for 600 s takes the paddle's elevation from centimetres to metres; --no-timing measures nothing.
+TEST(FlumeCommand, CheckMeasuresTheSampledLoopAtAFixedStepAndWarnsWhereItDiverges) {
+  const std::string scene = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear.yaml";
+  const auto check = [&](const std::string& args, const std::string& name) {
+    const fs::path out = fresh_dir(name);
+    EXPECT_EQ(std::system((kFlume + " check " + scene + " " + args + " > " + out.string() + " 2>&1").c_str()), 0) << args;
+    std::ifstream in(out);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string stable = check("", "check_loop_stable.txt");
+  EXPECT_NE(stable.find("sampled loop:   |R| of packets in the modal flume"), std::string::npos) << stable;
+  EXPECT_NE(stable.find("kh 1.01 (T/100) "), std::string::npos) << stable;
+  EXPECT_EQ(stable.find("sampled loop is unstable"), std::string::npos) << stable;
+
+  const std::string sixth =
+      "--set 'controller.absorption={filter: user_rational, user_numerator: [1, 2.8871888967894996, "
+      "4.195145354529611, 3.560933098706246, 2.1760494060122664, 0.7688844764680748, 0.2888226770247949], "
+      "user_denominator: [1, 3.049186692877119, 4.293487616139402, 3.7822588986430885, 1.9010346769572233, "
+      "0.6980573769205394, 0.08870060743089453]}' --set controller.drift.method=none "
+      "--set controller.generation.period_s=5.6 --set controller.generation.height_m=0.02 "
+      "--set linear_flume.max_step_s=0.056";
+  const std::string unstable = check(sixth, "check_loop_unstable.txt");
+  EXPECT_NE(unstable.find("WARNING:        the sampled loop is unstable at the communication step 0.056 s (T/100 at "
+                          "kh 0.206)"), std::string::npos) << unstable;
+  EXPECT_NE(unstable.find("shorten linear_flume.max_step_s"), std::string::npos) << unstable;
+  EXPECT_NE(check("--no-timing", "check_loop_untimed.txt").find("not measured (--no-timing)"), std::string::npos);
+
+  const fs::path run = fresh_dir("loop_unstable_run");
+  ASSERT_EQ(std::system((kFlume + " run " + scene + " " + sixth + " --set end_time_s=600 --quiet --out " +
+                         run.string() + " > /dev/null 2>&1").c_str()), 0);
+  const io::TimeSeries probes = io::read_csv_time_series(run / "probes.csv");
+  const std::vector<double>& eta = probes.column("eta_paddle_m");
+  double early = 0.0, late = 0.0;   // the paddle gauge's largest |eta| over 20-100 s and 590-600 s
+  for (std::size_t i = 0; i < eta.size(); ++i) {
+    if (probes.t_s[i] >= 20.0 && probes.t_s[i] < 100.0) early = std::max(early, std::abs(eta[i]));
+    if (probes.t_s[i] >= 590.0) late = std::max(late, std::abs(eta[i]));
+  }
+  EXPECT_LT(early, 0.05);
+  EXPECT_GT(late, 1.0);
+}
+
 // flume --version names the commit the build came from (the checkout's own HEAD when built from one),
 // and the manifest records the same version and commit.
 TEST(FlumeCommand, VersionAndManifestNameTheCommit) {

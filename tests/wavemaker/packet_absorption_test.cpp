@@ -55,10 +55,45 @@ TEST(PacketAbsorption, PiDriftLoopAndGaugeDistanceAreInTheFormula) {
 }
 
 // A sampled loop that is unstable at the experiment's step stops as diverged (|R| infinite) instead of
-// running on until the controller's solver fails: the order-4 fit with a PI loop at 9.75 s folded at
-// 1.3 s grows at kh 2 with the hold at T/100 (docs/wavemaker.md section 8's sweep), and stays stable
-// at T/400, where the same packet comes back with the formula's |R|.
+// running on until the controller's solver fails. The sixth-order passive fit of the absorber study
+// (docs/studies/2026-12-24-absorber-fits-beyond-order-four.md; a real pole at 4.93 sqrt(g/h) = 27 rad/s)
+// grows in the kh 0.3 packet with the hold at T/100 (dt = 0.056 s) at 100, 200 and 400 modes per depth,
+// and at T/200 the same packet comes back with the formula's |R|: the step, not the surrogate, decides.
+PistonControllerConfig sixth_order_fit() {
+  PistonControllerConfig c;
+  c.depth_m = 0.325;
+  c.absorption.filter = "user_rational";
+  c.absorption.user_numerator = {1, 2.8871888967894996, 4.195145354529611, 3.560933098706246,
+                                 2.1760494060122664, 0.7688844764680748, 0.2888226770247949};
+  c.absorption.user_denominator = {1, 3.049186692877119, 4.293487616139402, 3.7822588986430885,
+                                   1.9010346769572233, 0.6980573769205394, 0.08870060743089453};
+  c.drift.method = "none";
+  return c;
+}
+
 TEST(PacketAbsorption, AnUnstableSampledLoopStopsAsDivergedAndAStableOneDoesNot) {
+  const PistonControllerConfig c = sixth_order_fit();
+  PacketExperimentConfig e;
+  e.kh = 0.3;
+  e.steps_per_period = 100.0;
+  const auto unstable = run_packet_absorption(c, e);
+  EXPECT_TRUE(unstable.diverged);
+  EXPECT_TRUE(std::isinf(unstable.measured));
+  EXPECT_GT(unstable.diverged_at_s, 0.0);
+  EXPECT_EQ(unstable.simulated_s, unstable.diverged_at_s);
+  EXPECT_TRUE(std::isfinite(unstable.predicted));  // the formula knows nothing of the sampled loop's poles
+  e.steps_per_period = 200.0;
+  const auto stable = run_packet_absorption(c, e);
+  EXPECT_FALSE(stable.diverged);
+  EXPECT_NEAR(stable.measured, stable.predicted, 0.005);
+}
+
+// The surrogate must resolve the near field at the paddle for a design with a high gain at high
+// frequency: the order-4 fit with a PI loop at 9.75 s folded at 1.3 s grows without bound in the kh 2
+// packet with 100 modes per depth whatever the step (T/100 and T/1000), and with 150, 200 or 300 it
+// is stable at T/100 and within 0.005 of the formula with the hold. The packet experiment's default
+// (200 per depth) is on the resolved side.
+TEST(PacketAbsorption, AFoldedOrderFourLoopIsStableOnceTheSurrogateResolvesTheNearField) {
   PistonControllerConfig c;
   c.depth_m = 0.325;
   c.absorption.rational_fit_order = 4;
@@ -68,18 +103,14 @@ TEST(PacketAbsorption, AnUnstableSampledLoopStopsAsDivergedAndAStableOneDoesNot)
   c.drift.fold_period_s = 1.3;
   PacketExperimentConfig e;
   e.kh = 2.0;
+  e.steps_per_period = 1000.0;
+  e.modes_per_depth = 100.0;
+  EXPECT_TRUE(run_packet_absorption(c, e).diverged) << "under-resolved near field, fine step";
   e.steps_per_period = 100.0;
-  const auto unstable = run_packet_absorption(c, e);
-  EXPECT_TRUE(unstable.diverged);
-  EXPECT_TRUE(std::isinf(unstable.measured));
-  EXPECT_GT(unstable.diverged_at_s, 0.0);
-  EXPECT_EQ(unstable.simulated_s, unstable.diverged_at_s);
-  EXPECT_TRUE(std::isfinite(unstable.predicted));  // the formula knows nothing of the sampled loop's poles
-  e.steps_per_period = 400.0;
-  e.modes_per_depth = 200.0;
-  const auto stable = run_packet_absorption(c, e);
-  EXPECT_FALSE(stable.diverged);
-  EXPECT_NEAR(stable.measured, stable.predicted, 0.005);
+  e.modes_per_depth = PacketExperimentConfig{}.modes_per_depth;
+  const auto resolved = run_packet_absorption(c, e);
+  EXPECT_FALSE(resolved.diverged);
+  EXPECT_NEAR(resolved.measured, resolved.predicted, 0.005);
 }
 
 }  // namespace
