@@ -2,6 +2,7 @@
 
 #include "coupling/scene/scene_error.hpp"
 #include "coupling/scene/section.hpp"
+#include "sph/setup/polygon_geometry.hpp"
 
 #include <fmt/format.h>
 
@@ -236,13 +237,7 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   for (const auto& f : g.fills) {
     auto poly = clip_polygon(f.polygon, xi);
     // A sliver (collinear points on the cut line) holds no lattice point: left out.
-    double twice_area = 0.0;
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      const sph::Vec2& a = poly[k];
-      const sph::Vec2& b = poly[(k + 1) % poly.size()];
-      twice_area += a.x() * b.y() - b.x() * a.y();
-    }
-    if (poly.size() >= 3 && std::abs(twice_area) >= 0.5 * d0 * d0) fills.push_back({f.name, std::move(poly), f.fill_level_m});
+    if (std::abs(sph::signed_area(poly)) >= 0.25 * d0 * d0) fills.push_back({f.name, std::move(poly), f.fill_level_m});
   }
   if (fills.empty()) fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m", "expected water behind the interface");
   g.fills = std::move(fills);

@@ -1,6 +1,7 @@
 #include "sph/setup/particle_estimate.hpp"
 
 #include "sph/setup/boundary_particles.hpp"
+#include "sph/setup/polygon_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,17 +26,16 @@ std::vector<Vec2> clip_below(const std::vector<Vec2>& polygon, double level_m) {
 double fill_bound(const FillRegion& fill, double d0_m) {
   const std::vector<Vec2> p = clip_below(fill.polygon, fill.fill_level_m);
   if (p.size() < 3) return 0.0;
-  double twice_area = 0.0, perimeter = 0.0;
+  double perimeter = 0.0;
   Vec2 lo = p[0], hi = p[0];
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec2& a = p[k];
     const Vec2& b = p[(k + 1) % p.size()];
-    twice_area += a.x() * b.y() - b.x() * a.y();
     perimeter += (b - a).norm();
     lo = lo.cwiseMin(a);
     hi = hi.cwiseMax(a);
   }
-  const double by_area = 0.5 * std::abs(twice_area) / (d0_m * d0_m) + perimeter / d0_m + 1.0;
+  const double by_area = std::abs(signed_area(p)) / (d0_m * d0_m) + perimeter / d0_m + 1.0;
   const double by_box = (std::floor((hi.x() - lo.x()) / d0_m) + 1.0) * (std::floor((hi.y() - lo.y()) / d0_m) + 1.0);
   return std::min(by_area, by_box);
 }

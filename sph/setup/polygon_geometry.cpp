@@ -24,6 +24,16 @@ bool point_in_polygon(const Vec2& point, std::span<const Vec2> polygon) {
   return inside;
 }
 
+double signed_area(std::span<const Vec2> polygon) {
+  double twice_area = 0.0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const Vec2& a = polygon[k];
+    const Vec2& b = polygon[(k + 1) % polygon.size()];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+  }
+  return polygon.size() < 3 ? 0.0 : 0.5 * twice_area;
+}
+
 double distance_to_segment(const Vec2& point, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double length2 = ab.squaredNorm();

@@ -16,6 +16,10 @@ namespace coflume::sph {
 // answer is deterministic.
 bool point_in_polygon(const Vec2& point, std::span<const Vec2> polygon);
 
+// Signed area [m^2] of the polygon, closed implicitly (the shoelace formula): positive when its vertices
+// run counter-clockwise; 0 for fewer than three.
+double signed_area(std::span<const Vec2> polygon);
+
 // Euclidean distance from `point` to the closed segment [a, b] (a == b allowed: distance to a).
 double distance_to_segment(const Vec2& point, const Vec2& a, const Vec2& b);
 
