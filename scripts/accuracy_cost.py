@@ -13,7 +13,8 @@ STUDY/commands.txt and STUDY/slurm_array.sh (one array task per line), and `coll
 the same way whichever ran them. STUDY/study.json keeps the settings the folder was planned with
 (--base, --partial-h, --partial-time, --end-time, --options-h, --snapshot-interval): a later plan, run or
 collect that leaves one out takes the folder's, and one that asks for another value is refused, since
-`run` re-plans the scenes before it starts them (one study folder per setting).
+`run` re-plans the scenes before it starts them (one study folder per setting); a plan that would change
+a point the folder already holds (its point.json) is refused before anything is written.
 
   accuracy_cost.py plan    --study DIR            # write scenes, commands.txt, slurm_array.sh
   accuracy_cost.py run     --study DIR --jobs N [--only NAME ...]
@@ -210,7 +211,28 @@ def study_settings_on_disk(study):
             if os.path.exists(pj):
                 with open(pj) as f:
                     bases.add(json.load(f).get("base", "seed"))
-    return {"base": bases.pop()} if len(bases) == 1 else {}
+    if len(bases) > 1:
+        raise SystemExit(f"{study}: its points' point.json files name several bases ({', '.join(sorted(bases))}); "
+                         f"a study folder holds one base: split it, or plan into another --study folder")
+    return {"base": bases.pop()} if bases else {}
+
+
+def refuse_replanned_points(study, pts):
+    """Stops before anything is written when a point the folder already holds would get another scene:
+    its point.json differs from the new plan in STORE_KEYS (base, physics, d0, end time, partial). `run`
+    re-plans before it starts the points, and a rewritten scene would restart a failed run with other
+    settings, or leave a completed run's results under a scene they did not come from."""
+    for p in pts:
+        path = os.path.join(study, p["name"], "point.json")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            old = json.load(f)
+        changed = [k for k in STORE_KEYS if old.get(k) != p.get(k)]
+        if changed:
+            what = ", ".join("physics" if k == "physics" else f"{k} {old.get(k)!r} -> {p.get(k)!r}" for k in changed)
+            raise SystemExit(f"{path}: this plan would change the point ({what}). Give the settings the study "
+                             f"was planned with, or remove {os.path.dirname(path)} to plan the point anew")
 
 
 def settle_study_settings(args):
@@ -238,12 +260,14 @@ def settle_study_settings(args):
 def plan(args):
     study = os.path.abspath(args.study)
     os.makedirs(study, exist_ok=True)
+    pts = points(args)   # --only checked before anything is written
+    refuse_replanned_points(study, pts)
     settings = {k: getattr(args, k, v) for k, v in STUDY_SETTINGS.items()}
     write_if_changed(os.path.join(study, STUDY_FILE), json.dumps(settings, indent=1) + "\n")
     flume = os.path.abspath(args.flume)
     cmds = []
     tops = {}   # H/d0 -> the top layer file of the base at that resolution, written once
-    for p in points(args):
+    for p in pts:
         d = os.path.join(study, p["name"])
         os.makedirs(d, exist_ok=True)
         h = p["h_over_d0"]

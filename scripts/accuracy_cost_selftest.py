@@ -222,8 +222,9 @@ def planned_scenes_pass_check(flume):
 def study_settings_rules(flume):
     """A study folder keeps the settings it was planned with: a later command that leaves --base or
     --partial-h out gets the folder's (run re-plans, so the seed's physics would otherwise replace the
-    planned base), one that asks for another value is refused, and a folder planned before study.json
-    existed is known by its points' base."""
+    planned base), the same values given again pass, another value is refused; a folder planned before
+    study.json existed is known by its points' base, and a plan that would change one of its points is
+    refused before it writes anything; several bases in one folder and an --only typo are refused too."""
     def cli(study, *extra):
         a = argparse.Namespace(study=study, base=None, partial_h=None, partial_time=None, end_time=None,
                                options_h=None, snapshot_interval=None, flume=flume, threads=1,
@@ -248,12 +249,41 @@ def study_settings_rules(flume):
                 check(False, f"another {key} than the folder's is refused")
             except SystemExit as e:
                 check(ac.STUDY_FILE in str(e) and key in str(e), f"the refusal names the file and the key: {e}")
-        legacy = os.path.join(tmp, "legacy")
-        os.makedirs(os.path.join(legacy, "res_H10"))
-        with open(os.path.join(legacy, "res_H10", "point.json"), "w") as f:
-            json.dump({"base": "dynamic_corrected"}, f)
-        check(cli(legacy).base == "dynamic_corrected", "a folder without study.json is known by its points' base")
-        check(cli(os.path.join(tmp, "new")).base == "seed", "a new folder gets the default base")
+        same = cli(study, ("base", "repulsive_corrected"), ("partial_h", []), ("end_time", 12.0))
+        check(same.base == "repulsive_corrected", "the folder's own values, given again, are accepted")
+        # A folder planned before study.json: its base comes from the points, and a plan that would turn
+        # its H/d0 = 60 point (planned in full) into the 0.1 s partial one is refused before anything
+        # is written.
+        os.remove(os.path.join(study, ac.STUDY_FILE))
+        legacy = cli(study)
+        check(legacy.base == "repulsive_corrected", f"a folder without study.json is known by its points' base: {legacy.base}")
+        scene_before = open(os.path.join(study, "res_H60", "scene.yaml")).read()
+        try:
+            ac.plan(legacy)
+            check(False, "re-planning an existing point with other settings is refused")
+        except SystemExit as e:
+            check("point.json" in str(e) and "end_time_s 12.0 -> 0.1" in str(e), f"the refusal names the change: {e}")
+        check(open(os.path.join(study, "res_H60", "scene.yaml")).read() == scene_before
+              and not os.path.exists(os.path.join(study, ac.STUDY_FILE)), "a refused plan writes nothing")
+        mixed = os.path.join(tmp, "mixed")
+        for name, base in (("res_H10", "seed"), ("res_H15", "dynamic_corrected")):
+            os.makedirs(os.path.join(mixed, name))
+            with open(os.path.join(mixed, name, "point.json"), "w") as f:
+                json.dump({"base": base}, f)
+        try:
+            cli(mixed)
+            check(False, "a folder whose points name several bases is refused")
+        except SystemExit as e:
+            check("several bases" in str(e), f"the refusal says why: {e}")
+        fresh = os.path.join(tmp, "new")
+        check(cli(fresh).base == "seed", "a new folder gets the default base")
+        typo = cli(fresh)
+        typo.only = ["res_H6"]
+        try:
+            ac.plan(typo)
+        except SystemExit:
+            pass
+        check(not os.path.exists(os.path.join(fresh, ac.STUDY_FILE)), "a plan refused for --only leaves no study.json")
 
 
 def main():
