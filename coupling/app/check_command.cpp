@@ -46,7 +46,7 @@ void register_check_command(CLI::App& app) {
         return;
       }
       const scene::Scene s = scene::load_scene(*scene_path, scene_settings(*settings));
-      if (s.fluid == "linear") {   // the modal surrogate: nothing to build or time
+      if (s.fluid == "linear") {   // the modal surrogate: no particles to build or time (its loop is measured)
         std::cout << run::format_linear_summary(s, run::sampled_loop_lines(s, !*no_timing));
         set_exit_code(0);
         return;

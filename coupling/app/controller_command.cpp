@@ -229,7 +229,7 @@ void register_controller_command(CLI::App& app) {
   sub->add_option("--kh-min", o->kh_min, "smallest kh measured in the surrogate (default 0.3)");
   sub->add_option("--kh-max", o->kh_max, "largest kh measured (default 2)");
   sub->add_option("--kh-count", o->kh_count, "kh values measured (default 8)");
-  sub->add_option("--modes-per-depth", o->modes_per_depth, "surrogate kappa_max d (default 200; 100 left a folded order-4 loop divergent at any step, docs/wavemaker.md section 8)");
+  sub->add_option("--modes-per-depth", o->modes_per_depth, "surrogate kappa_max d (default 200; at 100 a folded order-4 design's packets diverge at any step, docs/wavemaker.md section 8)");
   sub->add_flag("--skip-surrogate", o->skip_surrogate, "analytic curves only");
   sub->add_option("--jonswap-tp-s", o->jonswap_tp_s,
                   "also report the design's spectrum-weighted K_r = sqrt(int |R|^2 S df / int S df) for a "

@@ -127,7 +127,7 @@ std::string controller_lines(const scene::Scene& scene) {
 }
 
 // The communication step where the scene fixes it (coupling.step_s, or the modal flume's
-// linear.max_step_s, which it follows); NaN where the loop follows the SPH fluid's own step.
+// linear_flume.max_step_s, which it follows); NaN where the loop follows the SPH fluid's own step.
 double fixed_loop_step_s(const scene::Scene& scene) {
   if (scene.coupling.communication_step == "fixed") return scene.coupling.step_s;
   if (scene.fluid == "linear") return scene.linear.max_step_s;
@@ -136,10 +136,11 @@ double fixed_loop_step_s(const scene::Scene& scene) {
 
 // The sampled loop (the explicit coupling at a fixed communication step) measured by packet experiments
 // in the modal flume (wavemaker::run_packet_absorption) at that step: at the generated wave's kh (both
-// ends of a spectrum's band) and at kh = 2, where the instabilities of the hold were found
-// (docs/wavemaker.md: a packet at low kh may leave the loop's growing mode unexcited until it is
-// gone). A packet is run where its period is at most kMaxMeasuredStepsPerPeriod steps; at finer steps
-// the loop is left as the continuous one and a packet would cost seconds.
+// ends of a spectrum's band) and at kh 2, the top of the band the rational fits are made for. A packet
+// is run where its period holds kMinMeasuredStepsPerPeriod to kMaxMeasuredStepsPerPeriod steps: at
+// finer steps the loop is left as the continuous one (a packet would cost seconds); a step longer than
+// T/4 is refused by the experiment and reported as too long.
+constexpr double kMinMeasuredStepsPerPeriod = 4.0;
 constexpr double kMaxMeasuredStepsPerPeriod = 2000.0;
 constexpr double kSampledLoopTopKh = 2.0;
 
@@ -158,22 +159,36 @@ std::string sampled_loop_lines(const scene::Scene& scene, bool measure) {
   std::sort(khs.begin(), khs.end());
   khs.erase(std::unique(khs.begin(), khs.end(), [](double a, double b) { return std::abs(a - b) < 1e-3; }),
             khs.end());
-  std::string measured, warnings;
+  std::vector<std::string> items;
+  std::string warnings;
+  int measured = 0;
   for (const double kh : khs) {
     const double omega = wavemaker::angular_frequency_rad_per_s(kh / c.depth_m, c.depth_m, c.gravity_m_per_s2);
     const double steps_per_period = 2.0 * std::numbers::pi / omega / step;
-    if (steps_per_period > kMaxMeasuredStepsPerPeriod) continue;
+    const std::string at = fmt::format("kh {:.3g} (T/{:.0f})", kh, steps_per_period);
+    if (steps_per_period > kMaxMeasuredStepsPerPeriod) {
+      items.push_back(at + " not measured");
+      continue;
+    }
+    if (steps_per_period < kMinMeasuredStepsPerPeriod) {
+      items.push_back(at + " not measured");
+      warnings += fmt::format("WARNING:        the communication step {:g} s is longer than T/{:g} at kh {:.3g}: the "
+                              "sampled loop cannot follow that wave; shorten {}\n",
+                              step, kMinMeasuredStepsPerPeriod, kh, key);
+      continue;
+    }
     wavemaker::PacketExperimentConfig e;
     e.kh = kh;
     e.steps_per_period = steps_per_period;
     try {
       const wavemaker::PacketExperimentResult r = wavemaker::run_packet_absorption(c, e);
+      ++measured;
       if (r.diverged) {
         warnings += fmt::format("WARNING:        the sampled loop is unstable at the communication step {:g} s "
                                 "(T/{:.0f} at kh {:.3g}): a packet's energy grew past {:.0e} times its own by t = "
                                 "{:.1f} s in the modal flume; shorten {}\n",
                                 step, steps_per_period, kh, wavemaker::kDivergedEnergyRatio, r.diverged_at_s, key);
-        measured += fmt::format("{}kh {:.3g} (T/{:.0f}) unstable", measured.empty() ? "" : ", ", kh, steps_per_period);
+        items.push_back(at + " unstable");
         continue;
       }
       if (r.measured > 1.0) {
@@ -182,23 +197,20 @@ std::string sampled_loop_lines(const scene::Scene& scene, bool measure) {
                                 "(the continuous loop: {:.1f} %); shorten {}\n",
                                 step, steps_per_period, kh, r.measured, 100 * r.continuous_carrier, key);
       }
-      {
-        measured += fmt::format("{}kh {:.3g} (T/{:.0f}) {:.1f} % ({:.1f} % predicted)", measured.empty() ? "" : ", ",
-                                kh, steps_per_period, 100 * r.measured, 100 * r.predicted);
-      }
+      items.push_back(fmt::format("{} {:.1f} % ({:.1f} % predicted)", at, 100 * r.measured, 100 * r.predicted));
     } catch (const std::exception& ex) {
+      items.push_back(at + " failed");
       warnings += fmt::format("WARNING:        the sampled loop's packet at kh {:.3g} failed: {}\n", kh, ex.what());
     }
   }
-  if (measured.empty() && warnings.empty())
-    return fmt::format("sampled loop:   communication step {:g} s: finer than T/{:.0f} at kh {:.3g}, not measured\n",
-                       step, kMaxMeasuredStepsPerPeriod, khs.back());
-  return (measured.empty() ? "" : fmt::format("sampled loop:   |R| of packets in the modal flume (kappa_max d = {:g}) at "
-                                              "the communication step {:g} s: {}\n",
-                                              wavemaker::PacketExperimentConfig{}.modes_per_depth, step, measured)) +
-         warnings;
+  if (measured == 0 && warnings.empty())
+    return fmt::format("sampled loop:   communication step {:g} s: finer than T/{:.0f} at every kh checked, not "
+                       "measured\n", step, kMaxMeasuredStepsPerPeriod);
+  std::string list;
+  for (const auto& item : items) list += (list.empty() ? "" : ", ") + item;
+  return fmt::format("sampled loop:   |R| of packets in the modal flume (kappa_max d = {:g}) at the communication "
+                     "step {:g} s: {}\n", wavemaker::PacketExperimentConfig{}.modes_per_depth, step, list) + warnings;
 }
-
 
 std::string format_linear_summary(const scene::Scene& scene, std::string_view sampled_loop) {
   const scene::LinearFlumeRequest& l = scene.linear;

@@ -52,10 +52,11 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& summar
 std::string format_linear_summary(const scene::Scene& scene, std::string_view sampled_loop = {});
 
 // `flume check` on an absorbing controller whose loop runs at a fixed communication step (coupling.step_s,
-// or the modal flume's linear.max_step_s): the |R| of packet experiments in the modal flume at that step
-// (wavemaker::run_packet_absorption) at the wave's kh and at kh 2, and a warning where the sampled
-// loop diverges. Empty without absorption or where the loop follows the SPH fluid's own step; with
-// measure false, one line saying it was not measured. Takes about a second per packet at T/1000.
+// or the modal flume's linear_flume.max_step_s): the |R| of packet experiments in the modal flume at
+// that step (wavemaker::run_packet_absorption) at the wave's kh and at kh 2, and a warning where the
+// sampled loop diverges, comes back amplified or the step is longer than T/4. Empty without absorption
+// or where the loop follows the SPH fluid's own step; with measure false, one line saying it was not
+// measured. Takes about a second per packet at T/1000.
 std::string sampled_loop_lines(const scene::Scene& scene, bool measure);
 
 }  // namespace coflume::run

@@ -174,7 +174,8 @@ TEST(FlumeCommand, CheckReportsTheAbsorptionAtTheWaveAndWarnsOutsideTheFiltersBa
 // with packets in the modal flume and warns where it diverges; the oracle is the scene's own run. The
 // semi-infinite linear flume (G1 at T/100) is stable and says so with its |R|; the absorber study's
 // sixth-order fit with a 5.6 s wave at T/100 (dt = 0.056 s) is reported unstable, and running that
-// scene for 600 s takes the paddle's elevation from centimetres to metres; --no-timing measures nothing.
+// scene for 600 s takes the paddle's elevation from centimetres to metres; a step longer than T/4 is
+// reported as such; --no-timing measures nothing.
 TEST(FlumeCommand, CheckMeasuresTheSampledLoopAtAFixedStepAndWarnsWhereItDiverges) {
   const std::string scene = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/linear.yaml";
   const auto check = [&](const std::string& args, const std::string& name) {
@@ -200,6 +201,9 @@ TEST(FlumeCommand, CheckMeasuresTheSampledLoopAtAFixedStepAndWarnsWhereItDiverge
                           "kh 0.206)"), std::string::npos) << unstable;
   EXPECT_NE(unstable.find("shorten linear_flume.max_step_s"), std::string::npos) << unstable;
   EXPECT_NE(check("--no-timing", "check_loop_untimed.txt").find("not measured (--no-timing)"), std::string::npos);
+  const std::string coarse = check("--set linear_flume.max_step_s=0.4", "check_loop_coarse.txt");
+  EXPECT_NE(coarse.find("WARNING:        the communication step 0.4 s is longer than T/4 at kh 1.01"), std::string::npos)
+      << coarse;
 
   const fs::path run = fresh_dir("loop_unstable_run");
   ASSERT_EQ(std::system((kFlume + " run " + scene + " " + sixth + " --set end_time_s=600 --quiet --out " +

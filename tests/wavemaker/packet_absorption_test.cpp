@@ -76,12 +76,16 @@ TEST(PacketAbsorption, AnUnstableSampledLoopStopsAsDivergedAndAStableOneDoesNot)
   PacketExperimentConfig e;
   e.kh = 0.3;
   e.steps_per_period = 100.0;
-  const auto unstable = run_packet_absorption(c, e);
-  EXPECT_TRUE(unstable.diverged);
-  EXPECT_TRUE(std::isinf(unstable.measured));
-  EXPECT_GT(unstable.diverged_at_s, 0.0);
-  EXPECT_EQ(unstable.simulated_s, unstable.diverged_at_s);
-  EXPECT_TRUE(std::isfinite(unstable.predicted));  // the formula knows nothing of the sampled loop's poles
+  for (const double modes : {100.0, 200.0, 400.0}) {
+    e.modes_per_depth = modes;
+    const auto unstable = run_packet_absorption(c, e);
+    EXPECT_TRUE(unstable.diverged) << modes << " modes per depth";
+    EXPECT_TRUE(std::isinf(unstable.measured));
+    EXPECT_GT(unstable.diverged_at_s, 0.0);
+    EXPECT_EQ(unstable.simulated_s, unstable.diverged_at_s);
+    EXPECT_TRUE(std::isfinite(unstable.predicted));  // the formula knows nothing of the sampled loop's poles
+  }
+  e.modes_per_depth = PacketExperimentConfig{}.modes_per_depth;
   e.steps_per_period = 200.0;
   const auto stable = run_packet_absorption(c, e);
   EXPECT_FALSE(stable.diverged);
@@ -103,14 +107,18 @@ TEST(PacketAbsorption, AFoldedOrderFourLoopIsStableOnceTheSurrogateResolvesTheNe
   c.drift.fold_period_s = 1.3;
   PacketExperimentConfig e;
   e.kh = 2.0;
-  e.steps_per_period = 1000.0;
   e.modes_per_depth = 100.0;
-  EXPECT_TRUE(run_packet_absorption(c, e).diverged) << "under-resolved near field, fine step";
+  for (const double steps : {100.0, 1000.0}) {
+    e.steps_per_period = steps;
+    EXPECT_TRUE(run_packet_absorption(c, e).diverged) << "under-resolved near field at T/" << steps;
+  }
   e.steps_per_period = 100.0;
-  e.modes_per_depth = PacketExperimentConfig{}.modes_per_depth;
-  const auto resolved = run_packet_absorption(c, e);
-  EXPECT_FALSE(resolved.diverged);
-  EXPECT_NEAR(resolved.measured, resolved.predicted, 0.005);
+  for (const double modes : {150.0, PacketExperimentConfig{}.modes_per_depth, 300.0}) {
+    e.modes_per_depth = modes;
+    const auto resolved = run_packet_absorption(c, e);
+    EXPECT_FALSE(resolved.diverged) << modes << " modes per depth";
+    EXPECT_NEAR(resolved.measured, resolved.predicted, 0.005) << modes << " modes per depth";
+  }
 }
 
 }  // namespace
