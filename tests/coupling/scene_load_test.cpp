@@ -144,6 +144,18 @@ TEST(SceneLoad, HybridSceneIsTheWholeFlumeCutAtTheInterface) {
   EXPECT_DOUBLE_EQ(s.controller->depth_m, 0.325);
 }
 
+// A fill that ends on the interface leaves only a sliver on the cut line behind it (no lattice point
+// inside): the cut drops it and keeps the water behind the interface.
+TEST(SceneLoad, HybridCutDropsAFillThatEndsOnTheInterface) {
+  const Scene s = load_scene(kCases + "/semi_infinite_flume/sph_hybrid.yaml",
+                             {{"geometry.fills", "[{name: water, polygon_m: [[1.8, 0], [5.865, 0], [5.865, 0.75], "
+                                                 "[1.8, 0.75]], level_m: 0.325}, {name: front, polygon_m: [[0, 0], "
+                                                 "[1.8, 0], [1.8, 0.75], [0, 0.75]], level_m: 0.325}]"}});
+  ASSERT_EQ(s.hybrid.whole_geometry.fills.size(), 2u);
+  ASSERT_EQ(s.geometry.fills.size(), 1u);
+  EXPECT_EQ(s.geometry.fills[0].name, "water");
+}
+
 // A corpus file states what it must produce in its first comment lines:
 //   # expect-line: 7
 //   # expect-key: d0_m
