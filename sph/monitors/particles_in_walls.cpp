@@ -29,7 +29,11 @@ InWallsCount count_particles_in_walls(const FluidState& s) {
       const double side = (ps.x[i] - ps.x[nearest]) * ps.normal_x[k] +
                           (ps.z[i] - ps.z[nearest]) * ps.normal_z[k];
       if (side < 0.0) {
-        if (out.count == 0) out.first_index = i;
+        if (out.count == 0 || -side > out.deepest_m) {
+          out.deepest_index = i;
+          out.deepest_m = -side;
+          out.deepest_wall_index = nearest;
+        }
         ++out.count;
       }
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Fluid particles behind a wall: on the wrong side of the nearest boundary particle's normal (the
-// nearest within the kernel support 2h). Shared by Fluid::diagnostics() and the in_walls monitor.
+// nearest within the kernel support 2h). Shared by Fluid::diagnostics() and the in_walls monitor,
+// whose report names the deepest of them.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,7 +12,11 @@ struct FluidState;
 
 struct InWallsCount {
   std::int64_t count = 0;
-  std::size_t first_index = 0;       // the first such particle (valid when count > 0)
+  // The particle farthest behind its nearest boundary particle's line (the first of equals), how far,
+  // and that boundary particle's index (all valid when count > 0).
+  std::size_t deepest_index = 0;
+  double deepest_m = 0.0;
+  std::size_t deepest_wall_index = 0;
 };
 
 InWallsCount count_particles_in_walls(const FluidState& state);

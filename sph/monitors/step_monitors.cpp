@@ -274,7 +274,11 @@ std::optional<TripReport> StepMonitors::after_step(const FluidState& s, double d
       TripReport r = base_report(s, "in_walls", "fluid particles behind a wall",
                                  static_cast<double>(in.count),
                                  static_cast<double>(c.max_particles_in_walls));
-      attach_particle(s, in.first_index, r);
+      const std::size_t wall = s.particles.structure[in.deepest_wall_index];
+      r.detail = "the deepest " + std::to_string(1e3 * in.deepest_m) + " mm (" +
+                 std::to_string(in.deepest_m / s.setup.d0_m) + " d0) behind the line of wall '" +
+                 (wall < s.setup.structure_names.size() ? s.setup.structure_names[wall] : std::string("?")) + "'";
+      attach_particle(s, in.deepest_index, r);
       return r;
     }
   }

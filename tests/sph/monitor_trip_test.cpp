@@ -179,6 +179,33 @@ TEST(MonitorTrip, ParticleBehindTheFloorTrips) {
   EXPECT_EQ(r.worst.id, 0u);
 }
 
+// With several particles behind a wall the report names the deepest, how far it is behind and which
+// wall: one fluid particle is put 0.1 d0 under the floor line and another 0.3 d0.
+TEST(MonitorTrip, ParticlesBehindTheFloorAreReportedByTheDeepest) {
+  MonitorConfig m;
+  m.full_check_every_n_steps = 1;
+  m.max_particles_in_walls = 1;
+  const FluidSetup setup = small_dam_break(m);
+  Fluid fluid(setup);
+  std::vector<std::uint8_t> bytes = fluid.save_state();
+  poke(bytes, fluid.particles().size, 1, 0, -0.1 * kD0_m);
+  poke(bytes, fluid.particles().size, 1, 1, -0.3 * kD0_m);
+  fluid.restore_state(bytes);
+  const ParticleView v = fluid.particles();
+  std::size_t lowest = 0;   // the fluid particle 0.3 d0 under the floor line
+  for (std::size_t k = 0; k < v.size; ++k)
+    if (v.role[k] == ParticleRole::fluid && v.z[k] < v.z[lowest]) lowest = k;
+  const std::uint32_t deepest_id = v.id[lowest];
+  const TripReport r = run_until_trip(fluid, 0.01);
+  ASSERT_EQ(r.monitor, "in_walls");
+  EXPECT_EQ(r.value, 2.0);
+  EXPECT_EQ(r.worst.id, deepest_id);
+  EXPECT_NEAR(r.worst.position_m.y(), -0.3 * kD0_m, 0.01 * kD0_m);   // one step after the poke
+  EXPECT_NE(r.detail.find("d0) behind the line of wall '" + setup.structure_names.at(0) + "'"), std::string::npos)
+      << r.detail;
+  EXPECT_NE(r.detail.find("(0.29"), std::string::npos) << r.detail;
+}
+
 TEST(MonitorTrip, EnergyCreatedFromCompressedWaterTrips) {
   // Water seeded 4 % compressed everywhere (no hydrostatic profile) expands: elastic energy
   // ~ c0^2 (0.04)^2 / 2 = 0.17 J/kg becomes kinetic energy, well above 2 % of g D = 0.04 J/kg. The
