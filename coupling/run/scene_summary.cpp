@@ -280,6 +280,14 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s, std
   if (scene.physics.pair_arithmetic == "float" && s.lanes == std::string("AVX-512"))
     out += "WARNING:        physics.pair_arithmetic: float is slower than double on this CPU (eight float lanes "
            "against the AVX-512 double columns: 0.73-0.81x measured, docs/performance_sph.md)\n";
+  // The seed's surface floor e_s = 0.02 (sph/physics/repulsive_walls.hpp) lets a particle above the
+  // still level through a wall under a load: measured in the LNEC case (docs/lnec_breakwater.md).
+  const sph::WallModel& w = scene.physics.walls;
+  if (w.name == "repulsive_walls" && w.strength == "seed" && !w.pressure_term)
+    out += "WARNING:        walls.strength: seed holds particles above the still level by the seed's surface floor "
+           "only; in the LNEC case they went through the paddle under a wave crest (H/d0 = 60, t = 1.24 s) and "
+           "through the 2:3 face (H/d0 = 10, t = 9.33 s), where the in-walls monitor stopped the runs "
+           "(docs/lnec_breakwater.md)\n";
   out += controller_lines(scene);
   out += sampled_loop;
   out += fmt::format("probes:         {}\n", scene.probes.size());

@@ -219,6 +219,22 @@ TEST(FlumeCommand, CheckMeasuresTheSampledLoopAtAFixedStepAndWarnsWhereItDiverge
   EXPECT_GT(late, 1.0);
 }
 
+// `flume check` warns about the seed's repulsive wall strength, which let particles through the LNEC
+// paddle and face, and not about the study's corrected walls (hardened, with the pressure term).
+TEST(FlumeCommand, CheckWarnsAboutTheSeedWallStrength) {
+  const std::string dir = std::string(COFLUME_SOURCE_DIR) + "/cases/lnec_breakwater/";
+  const auto check = [&](const std::string& scene, const std::string& name) {
+    const fs::path out = fresh_dir(name);
+    EXPECT_EQ(std::system((kFlume + " check --no-timing " + dir + scene + " --set d0_m=0.014 > " + out.string() +
+                           " 2>&1").c_str()), 0) << scene;
+    std::ifstream in(out);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string warning = "WARNING:        walls.strength: seed holds particles above the still level";
+  EXPECT_NE(check("scene.yaml", "check_seed_walls.txt").find(warning), std::string::npos);
+  EXPECT_EQ(check("cubic_corrected_h15.yaml", "check_corrected_walls.txt").find(warning), std::string::npos);
+}
+
 // flume --version names the commit the build came from (the checkout's own HEAD when built from one),
 // and the manifest records the same version and commit.
 TEST(FlumeCommand, VersionAndManifestNameTheCommit) {
