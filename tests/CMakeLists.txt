@@ -33,6 +33,12 @@ add_test(NAME AccuracyCost.PlannedScenesPassCheckAndOptionsChangeOneSection
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy_cost_selftest.py $<TARGET_FILE:flume>)
 set_tests_properties(AccuracyCost.PlannedScenesPassCheckAndOptionsChangeOneSection PROPERTIES TIMEOUT 300)
 
+# The two-signal inlet study's own checks: its modal flume's flux obeys continuity, a held piston keeps
+# the packet's energy, and a gain G on the absorber gives |R| = |1 - G| (docs/studies/2026-12-24-two-signal-inlet.md).
+add_test(NAME TwoSignalInletStudy.ContinuityEnergyAndLinearity
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/two_signal_inlet_study.py --self-check)
+set_tests_properties(TwoSignalInletStudy.ContinuityEnergyAndLinearity PROPERTIES TIMEOUT 120)
+
 # libFuzzer targets for the scene and model-description parsers (clang only; docs/robustness.md).
 option(COFLUME_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(COFLUME_FUZZ)
