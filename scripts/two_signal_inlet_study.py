@@ -112,9 +112,13 @@ def design_filters(depth_m, x_s, dt, taps, kh_max, taper):
 
 
 def packet(kh, depth_m, x_s, steps_per_period, modes_per_depth, taps_s, kh_max, taper, gain=1.0,
-           sigma_wavelengths=2.0, amplitude_m=0.01):
+           sigma_wavelengths=2.0, amplitude_m=0.01, substeps=1, noise_m=0.0):
     """|R| of a left-going packet (carrier kh) absorbed by the two-signal piston, and the kernels'
-    non-causal shares."""
+    non-causal shares. The filter samples eta and Q every T / steps_per_period and holds U over that
+    step; the flume takes `substeps` steps in it (as a fluid with a finer step of its own would).
+    noise_m > 0 adds white noise of that rms to each eta sample and c0 times it to each Q sample (a
+    gauge's noise); with amplitude_m = 0 the result is instead the noise's own effect: (rms elevation
+    of the waves the inlet made, largest inlet excursion)."""
     d = depth_m
     k0 = kh / d
     omega0 = np.sqrt(G * k0 * np.tanh(kh))
@@ -140,14 +144,25 @@ def packet(kh, depth_m, x_s, steps_per_period, modes_per_depth, taps_s, kh_max, 
     cos_s, sin_s = np.cos(f.kap * x_s), np.sin(f.kap * x_s) / f.kap
     eta_hist, q_hist = np.zeros(taps), np.zeros(taps)
     u = 0.0
+    rng = np.random.default_rng(7)
+    c0 = np.sqrt(G * d)
+    x_inlet, x_max = 0.0, 0.0
     for n in range(int(np.ceil(2 * x0 / cg / dt))):
         rate = (f.om**2 / G) * f.psi + f.beta * u
         eta_hist = np.roll(eta_hist, 1)
         q_hist = np.roll(q_hist, 1)
         eta_hist[0] = f.eta0 + np.dot(f.eta, cos_s)
         q_hist[0] = u * d * (1 - x_s / length) - np.dot(rate, sin_s)
+        if noise_m > 0.0:
+            eta_hist[0] += noise_m * rng.normal()
+            q_hist[0] += c0 * noise_m * rng.normal()
         u = float(np.dot(h_eta, eta_hist) + np.dot(h_q, q_hist))
-        f.step(u, dt)
+        x_inlet += u * dt
+        x_max = max(x_max, abs(x_inlet))
+        for _ in range(substeps):
+            f.step(u, dt / substeps)
+    if amplitude_m == 0.0:
+        return (float(np.sqrt(2.0 * f.energy() / (G * length))), x_max), shares
     return float(np.sqrt(f.energy() / e_in)), shares
 
 
@@ -182,6 +197,7 @@ def main():
     ap.add_argument("--steps-per-period", type=float, default=200.0)
     ap.add_argument("--modes-per-depth", type=float, default=100.0)
     ap.add_argument("--taps-s", type=float, default=8.0, help="FIR length [s]")
+    ap.add_argument("--substeps", type=int, default=1, help="flume steps per filter step (U held over the filter's)")
     ap.add_argument("--kh-max", type=float, default=4.0, help="the filters' response is full below this kh")
     ap.add_argument("--taper", type=float, default=1.5, help="... and zero above taper * kh_max")
     ap.add_argument("--out", help="folder for two_signal_inlet.csv and .png")
@@ -200,7 +216,7 @@ def main():
     for xs in [float(v) for v in a.xs_over_h.split(",")]:
         for kh in khs:
             r, shares = packet(kh, a.depth_m, xs * a.depth_m, a.steps_per_period, a.modes_per_depth, a.taps_s,
-                               a.kh_max, a.taper)
+                               a.kh_max, a.taper, substeps=a.substeps)
             rows.append({"xs_over_h": xs, "kh": kh, "R": r, "noncausal_eta": shares[0], "noncausal_Q": shares[1]})
             print(f"x_s = {xs:g} h, kh {kh:.2f}: |R| {r:.4f} (kernels' non-causal share {shares[0]:.3f}, "
                   f"{shares[1]:.3f})", flush=True)
