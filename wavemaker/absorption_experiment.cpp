@@ -31,59 +31,80 @@ double analytic_reflection(const PistonController& ctrl, double omega, double st
   return std::abs(paddle_reflection_coefficient(g, site));
 }
 
-PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller_config,
-                                             const PacketExperimentConfig& ex) {
+namespace {
+
+// The packet experiment's flume: long enough for the packet (half-width kPacketHalfWidthSigmas sigma)
+// to run to the paddle and back, `margin` m kept clear in front of the paddle, a left-going packet
+// A exp(-(x-x0)^2/(2 sigma^2)) cos(k0 (x - x0) + w t) in its modal state, projected on cos(kappa_i x):
+// f_i = (2/l) A sqrt(2 pi) sigma / 2 [e^{i kappa x0} e^{-(k0+kappa)^2 s^2/2} + e^{-i kappa x0} e^{-(k0-kappa)^2 s^2/2}],
+// eta_i = Re f_i, psi_i = -g Im f_i / omega_i (so that eta_i(t) = Re[f_i e^{i omega_i t}]).
+struct PacketFlume {
+  LinearFlume flume;
+  double k0, omega0, period, sigma, margin, half, x0, e_in;
+  // Until the packet's tail (x0 + half) has reached the paddle, been re-reflected and left the near
+  // field, with 15 % allowance for the slowest group velocity in the band and 3 periods for the
+  // absorber's transients.
+  double run_time_s() const {
+    const LinearFlumeConfig& c = flume.config();
+    return 1.15 * (x0 + half + margin) / group_velocity_m_per_s(omega0, c.depth_m, c.gravity_m_per_s2) + 3.0 * period;
+  }
+};
+
+PacketFlume packet_flume(double d, double g, double gauge_distance_m, const PacketExperimentConfig& ex) {
   if (!(ex.kh > 0.0)) throw std::invalid_argument("wavemaker: packet kh must be > 0");
   if (!(ex.steps_per_period >= 4.0)) throw std::invalid_argument("wavemaker: packet steps_per_period must be >= 4");
+  const double k0 = ex.kh / d;
+  const double omega0 = angular_frequency_rad_per_s(k0, d, g);
+  const double sigma = ex.packet_sigma_wavelengths * 2.0 * std::numbers::pi / k0;
+  const double margin = 3.0 * d + gauge_distance_m;
+  const double half = kPacketHalfWidthSigmas * sigma;
+  const double length = 2.0 * half + 2.0 * margin + sigma;
+  const double x0 = margin + half + 0.5 * sigma;
+  const int modes = static_cast<int>(std::ceil(ex.modes_per_depth / d * length / std::numbers::pi));
+  PacketFlume p{LinearFlume({d, length, modes, g}), k0, omega0, 2.0 * std::numbers::pi / omega0, sigma, margin, half,
+                x0, 0.0};
+  const double pref = (2.0 / length) * ex.amplitude_m * std::sqrt(2.0 * std::numbers::pi) * sigma * 0.5;
+  auto& eta = p.flume.eta_modes();
+  auto& psi = p.flume.psi_modes();
+  for (int i = 0; i < modes; ++i) {
+    const double kap = p.flume.mode_wave_number_per_m(i);
+    const double ap = (k0 + kap) * sigma, am = (k0 - kap) * sigma;
+    const std::complex<double> f = pref * (std::polar(std::exp(-0.5 * ap * ap), kap * x0) +
+                                           std::polar(std::exp(-0.5 * am * am), -kap * x0));
+    eta[static_cast<std::size_t>(i)] = f.real();
+    psi[static_cast<std::size_t>(i)] = -g * f.imag() / p.flume.mode_frequency_rad_per_s(i);
+  }
+  p.e_in = p.flume.wave_energy();
+  return p;
+}
+
+}  // namespace
+
+PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller_config,
+                                             const PacketExperimentConfig& ex) {
   PistonControllerConfig cfg = controller_config;
   cfg.generation = GenerationConfig{};
   cfg.generation.signal = "none";
   PistonController ctrl(cfg);
   const double d = cfg.depth_m, g = cfg.gravity_m_per_s2;
-  const double k0 = ex.kh / d;
-  const double omega0 = angular_frequency_rad_per_s(k0, d, g);
-  const double period = 2.0 * std::numbers::pi / omega0;
-  const double wavelength = 2.0 * std::numbers::pi / k0;
-  const double sigma = ex.packet_sigma_wavelengths * wavelength;
-  const double margin = 3.0 * d + cfg.gauge_distance_m;
-  const double half = kPacketHalfWidthSigmas * sigma;
-  const double length = 2.0 * half + 2.0 * margin + sigma;
-  const double x0 = margin + half + 0.5 * sigma;
-  const int modes = static_cast<int>(std::ceil(ex.modes_per_depth / d * length / std::numbers::pi));
-  LinearFlume flume({d, length, modes, g});
+  PacketFlume p = packet_flume(d, g, cfg.gauge_distance_m, ex);
+  LinearFlume& flume = p.flume;
+  const double period = p.period, e_in = p.e_in;
   const int gauge = flume.add_gauge(cfg.gauge_distance_m, false);
-
-  // Left-going packet A exp(-(x-x0)^2/(2 sigma^2)) cos(k0 (x - x0) + w t) projected on cos(kappa_i x):
-  // f_i = (2/l) A sqrt(2 pi) sigma / 2 [e^{i kappa x0} e^{-(k0+kappa)^2 s^2/2} + e^{-i kappa x0} e^{-(k0-kappa)^2 s^2/2}],
-  // eta_i = Re f_i, psi_i = -g Im f_i / omega_i (so that eta_i(t) = Re[f_i e^{i omega_i t}]).
-  const double pref = (2.0 / length) * ex.amplitude_m * std::sqrt(2.0 * std::numbers::pi) * sigma * 0.5;
+  // The prediction: |R| with the hold weighted by the modes' energy |f_i|^2 = eta_i^2 + (omega_i psi_i / g)^2.
   double weight_sum = 0.0, weighted_r2 = 0.0;
-  auto& eta = flume.eta_modes();
-  auto& psi = flume.psi_modes();
-  for (int i = 0; i < modes; ++i) {
-    const double kap = flume.mode_wave_number_per_m(i);
-    const double w = flume.mode_frequency_rad_per_s(i);
-    const double ap = (k0 + kap) * sigma, am = (k0 - kap) * sigma;
-    const std::complex<double> f = pref * (std::polar(std::exp(-0.5 * ap * ap), kap * x0) +
-                                           std::polar(std::exp(-0.5 * am * am), -kap * x0));
-    eta[static_cast<std::size_t>(i)] = f.real();
-    psi[static_cast<std::size_t>(i)] = -g * f.imag() / w;
-    if (std::abs(kap - k0) * sigma < kBandSigmas) {
-      const double wgt = std::norm(f);
-      const double r = analytic_reflection(ctrl, w, period / ex.steps_per_period);
-      weight_sum += wgt;
-      weighted_r2 += wgt * r * r;
-    }
+  for (int i = 0; i < flume.mode_count(); ++i) {
+    const double kap = flume.mode_wave_number_per_m(i), w = flume.mode_frequency_rad_per_s(i);
+    if (std::abs(kap - p.k0) * p.sigma >= kBandSigmas) continue;
+    const double e = flume.eta_modes()[static_cast<std::size_t>(i)], q = w * flume.psi_modes()[static_cast<std::size_t>(i)] / g;
+    const double wgt = e * e + q * q;
+    const double r = analytic_reflection(ctrl, w, period / ex.steps_per_period);
+    weight_sum += wgt;
+    weighted_r2 += wgt * r * r;
   }
-  const double e_in = flume.wave_energy();
 
-  // Run until the packet's tail (x0 + half) has reached the paddle, been re-reflected and left the
-  // near field, with 15 % allowance for the slowest group velocity in the band and 3 periods for the
-  // controller's transients.
-  const double cg = group_velocity_m_per_s(omega0, d, g);
-  const double t_end = 1.15 * (x0 + half + margin) / cg + 3.0 * period;
   const double h = period / ex.steps_per_period;
-  const long steps = static_cast<long>(std::ceil(t_end / h));
+  const long steps = static_cast<long>(std::ceil(p.run_time_s() / h));
   double x_prev = ctrl.paddle_position_m();
   double max_x = 0.0;
   PacketExperimentResult r{};
@@ -116,14 +137,41 @@ PacketExperimentResult run_packet_absorption(const PistonControllerConfig& contr
   r.kh = ex.kh;
   r.period_s = period;
   r.step_s = h;
-  r.flume_length_m = length;
+  r.flume_length_m = flume.config().length_m;
   r.simulated_s = r.diverged ? r.diverged_at_s : static_cast<double>(steps) * h;
-  r.mode_count = modes;
+  r.mode_count = flume.mode_count();
   r.measured = r.diverged ? std::numeric_limits<double>::infinity() : std::sqrt(flume.wave_energy() / e_in);
   r.predicted = std::sqrt(weighted_r2 / weight_sum);
-  r.predicted_carrier = analytic_reflection(ctrl, omega0, h);
-  r.continuous_carrier = analytic_reflection(ctrl, omega0, 0.0);
+  r.predicted_carrier = analytic_reflection(ctrl, p.omega0, h);
+  r.continuous_carrier = analytic_reflection(ctrl, p.omega0, 0.0);
   r.max_paddle_excursion_m = max_x;
+  return r;
+}
+
+TwoSignalPacketResult run_two_signal_packet_absorption(const TwoSignalAbsorberConfig& absorber_config,
+                                                       const PacketExperimentConfig& ex) {
+  const double d = absorber_config.depth_m, g = absorber_config.gravity_m_per_s2;
+  const double xs = absorber_config.section_distance_m;
+  PacketFlume p = packet_flume(d, g, xs, ex);
+  TwoSignalAbsorberConfig ac = absorber_config;
+  ac.sample_step_s = p.period / ex.steps_per_period;
+  TwoSignalAbsorber absorber(ac);
+  const int gauge = p.flume.add_gauge(xs, false);
+  const double h = ac.sample_step_s;
+  const long steps = static_cast<long>(std::ceil(p.run_time_s() / h));
+  double u = 0.0;
+  TwoSignalPacketResult r{};
+  for (long n = 0; n < steps; ++n) {
+    u = absorber.step(p.flume.gauge_elevation_m(gauge), p.flume.flux_m2_per_s(xs, u));
+    p.flume.step(u, h);
+    r.max_paddle_excursion_m = std::max(r.max_paddle_excursion_m, std::abs(p.flume.paddle_position_m()));
+  }
+  r.kh = ex.kh;
+  r.period_s = p.period;
+  r.step_s = h;
+  r.measured = std::sqrt(p.flume.wave_energy() / p.e_in);
+  r.elevation_kernel_noncausal_share = absorber.elevation_kernel_noncausal_share();
+  r.flux_kernel_noncausal_share = absorber.flux_kernel_noncausal_share();
   return r;
 }
 

@@ -10,6 +10,7 @@
 // |R(omega_i)|^2 with the packet's modal energy, so it is exact in linear theory whatever the width.
 
 #include "wavemaker/piston_controller.hpp"
+#include "wavemaker/two_signal_absorber.hpp"
 
 #include <optional>
 #include <string>
@@ -53,6 +54,18 @@ inline constexpr double kDivergedEnergyRatio = 1e4;
 // fails before the packet has grown (a solver failure after growth is reported as divergence).
 PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller,
                                              const PacketExperimentConfig& experiment);
+
+// The same packet absorbed by a two-signal piston (wavemaker/two_signal_absorber.hpp) fed the
+// elevation and the flux at its section (absorber_config.section_distance_m); its sample step is the
+// experiment's T / steps_per_period (sample_step_s is ignored). |R| = sqrt(E_out / E_in).
+struct TwoSignalPacketResult {
+  double kh, period_s, step_s;
+  double measured;
+  double elevation_kernel_noncausal_share, flux_kernel_noncausal_share;
+  double max_paddle_excursion_m;
+};
+TwoSignalPacketResult run_two_signal_packet_absorption(const TwoSignalAbsorberConfig& absorber_config,
+                                                       const PacketExperimentConfig& experiment);
 
 // The kh band around the best-absorbed kh where the analytic |R| (continuous loop, the controller as
 // configured: its filter, gauge distance and drift loop) stays at or below `limit`, on a grid of kh

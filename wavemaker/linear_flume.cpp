@@ -68,6 +68,16 @@ void LinearFlume::step(double u, double dt, double v) {
   time_s_ += dt;
 }
 
+double LinearFlume::flux_m2_per_s(double x, double u) const {
+  const double d = config_.depth_m, l = config_.length_m, g = config_.gravity_m_per_s2;
+  double sum = u * d * (1.0 - x / l);
+  for (std::size_t i = 0; i < eta_.size(); ++i) {
+    const double rate = omega_[i] * omega_[i] / g * psi_[i] + beta_[i] * u;   // d eta_i / dt
+    sum -= rate * std::sin(kappa_[i] * x) / kappa_[i];
+  }
+  return sum;
+}
+
 double LinearFlume::elevation_m(double x) const {
   double sum = eta0_;
   // cos(kappa_i x) by the recurrence cos((i+1)t) = 2 cos t cos(i t) - cos((i-1)t), t = pi x / l.
