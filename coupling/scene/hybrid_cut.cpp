@@ -79,7 +79,7 @@ std::vector<std::vector<sph::Vec2>> clip_polyline(const std::vector<sph::Vec2>& 
 
 bool probe_in_front(const ProbeRequest& p, double interface_x) {
   if (p.kind == "surface_elevation") return p.x_m <= interface_x;  // the far field reaches x_i
-  if (p.kind == "point_pressure") return p.x_m < interface_x;
+  if (p.kind == "point_pressure" || p.kind == "depth_integrated_flux") return p.x_m < interface_x;
   if (p.kind == "run_up") return std::min(p.from_m.x(), p.to_m.x()) < interface_x;
   for (const auto& v : p.region_m)
     if (v.x() < interface_x) return true;

@@ -16,6 +16,7 @@ sph::ProbeSpec to_spec(const ProbeRequest& p, const Scene& s) {
   if (p.kind == "run_up")
     return sph::RunUpSpec{p.name, p.from_m, p.to_m, p.band_m, s.still_water_level_m};
   if (p.kind == "front_position") return sph::FrontPositionSpec{p.name, p.floor_z_m, p.band_m};
+  if (p.kind == "depth_integrated_flux") return sph::DepthIntegratedFluxSpec{p.name, p.x_m, z_bottom, z_top};
   // The schema admits only the kinds above; reaching this is a schema/loader mismatch.
   throw std::logic_error("probe kind '" + p.kind + "' has no SPH probe");
 }

@@ -261,11 +261,11 @@ Section<ProbeRequest> probe_section() {
   return Section<ProbeRequest>("probe", "One probe; its series is named after `name`.")
       .selector("kind", &ProbeRequest::kind,
                 {"surface_elevation", "paddle_surface_elevation", "point_pressure", "overtopping_volume", "run_up",
-                 "front_position"},
+                 "front_position", "depth_integrated_flux"},
                 std::nullopt, "what the probe measures")
       .text("name", &ProbeRequest::name, std::nullopt, "column name of the series (e.g. G1)")
       .real("x_m", &ProbeRequest::x_m, "m", std::nullopt, Bounds::none(), "x of the probe",
-            {"surface_elevation", "point_pressure"})
+            {"surface_elevation", "point_pressure", "depth_integrated_flux"})
       .real("z_m", &ProbeRequest::z_m, "m", std::nullopt, Bounds::none(), "z of the probe",
             {"point_pressure"})
       .real("offset_m", &ProbeRequest::offset_m, "m", 0.0, Bounds::non_negative(),
@@ -619,6 +619,8 @@ void check_scene(const SceneInput& s, const YAML::Node& root, const LoadContext&
       ctx.fail(node["name"], path + ".name", "expected a unique probe name; '" + p.name +
                                                  "' is used twice");
     if (p.kind == "surface_elevation" && (p.x_m < d.x_min_m || p.x_m > d.x_max_m))
+      ctx.fail(node["x_m"], path + ".x_m", "probe outside the domain: " + outside({p.x_m, d.z_min_m}));
+    if (p.kind == "depth_integrated_flux" && (p.x_m < d.x_min_m || p.x_m > d.x_max_m))
       ctx.fail(node["x_m"], path + ".x_m", "probe outside the domain: " + outside({p.x_m, d.z_min_m}));
     if (p.kind == "point_pressure" && !inside(d, {p.x_m, p.z_m}))
       ctx.fail(node["x_m"], path + ".x_m", "probe outside the domain: " + outside({p.x_m, p.z_m}));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace coflume::sph {
 
@@ -39,6 +40,15 @@ double depth_integrated_flux_m2_per_s(const ProbeContext& c, double x_m, double 
 
 double depth_integrated_volume_m(const ProbeContext& c, double x_m, double z_bottom_m, double z_top_m) {
   return strip_sum(c, x_m, z_bottom_m, z_top_m, [](std::size_t) { return 1.0; });
+}
+
+void validate(const DepthIntegratedFluxSpec& s) {
+  if (!(s.z_top_m > s.z_bottom_m))
+    throw std::invalid_argument("probe '" + s.name + "': depth_integrated_flux needs z_top_m > z_bottom_m");
+}
+
+double evaluate(const DepthIntegratedFluxSpec& s, const ProbeContext& c) {
+  return depth_integrated_flux_m2_per_s(c, s.x_m, s.z_bottom_m, s.z_top_m);
 }
 
 }  // namespace coflume::sph

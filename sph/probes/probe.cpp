@@ -13,6 +13,7 @@ KindAndUnit kind_and_unit(const PointPressureSpec&) { return {"point_pressure", 
 KindAndUnit kind_and_unit(const OvertoppingVolumeSpec&) { return {"overtopping_volume", "m3_per_m"}; }
 KindAndUnit kind_and_unit(const RunUpSpec&) { return {"run_up", "m"}; }
 KindAndUnit kind_and_unit(const FrontPositionSpec&) { return {"front_position", "m"}; }
+KindAndUnit kind_and_unit(const DepthIntegratedFluxSpec&) { return {"depth_integrated_flux", "m2_per_s"}; }
 
 }  // namespace
 

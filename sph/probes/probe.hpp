@@ -3,6 +3,7 @@
 // std::vector<ProbeSpec>, each evaluated after a step with evaluate(spec, context). Kind names (the
 // scene's `type:`) and units (for CSV headers, e.g. "eta_paddle_m") come from here.
 
+#include "sph/probes/depth_integrated_flux.hpp"
 #include "sph/probes/front_position.hpp"
 #include "sph/probes/overtopping_volume.hpp"
 #include "sph/probes/paddle_surface_elevation.hpp"
@@ -17,12 +18,12 @@
 namespace coflume::sph {
 
 using ProbeSpec = std::variant<SurfaceElevationSpec, PaddleSurfaceElevationSpec, PointPressureSpec,
-                               OvertoppingVolumeSpec, RunUpSpec, FrontPositionSpec>;
+                               OvertoppingVolumeSpec, RunUpSpec, FrontPositionSpec, DepthIntegratedFluxSpec>;
 
 // surface_elevation | paddle_surface_elevation | point_pressure | overtopping_volume | run_up |
-// front_position
+// front_position | depth_integrated_flux
 std::string_view probe_kind(const ProbeSpec& spec);
-// Unit suffix of the value: m | Pa | m3_per_m.
+// Unit suffix of the value: m | Pa | m3_per_m | m2_per_s.
 std::string_view probe_unit(const ProbeSpec& spec);
 const std::string& probe_name(const ProbeSpec& spec);
 

@@ -219,6 +219,22 @@ TEST(FlumeCommand, CheckMeasuresTheSampledLoopAtAFixedStepAndWarnsWhereItDiverge
   EXPECT_GT(late, 1.0);
 }
 
+// A depth_integrated_flux probe records Q [m^2/s] through its vertical line under its own column name:
+// zero in the tank at rest at t = 0, and small in the start-up that follows (the tiny tank's water
+// moves by millimetres per second; sph/probes/depth_integrated_flux.hpp is checked against exact
+// currents in tests/sph/probe_flux_test.cpp).
+TEST(FlumeCommand, AFluxProbeRecordsTheDepthIntegratedFlux) {
+  const fs::path out = fresh_dir("flux_probe_run");
+  ASSERT_EQ(std::system((kFlume + " run " + kTiny + " --quiet --out " + out.string() +
+                         " --set 'probes=[{name: eta_mid, kind: surface_elevation, x_m: 0.2}, "
+                         "{name: q_mid, kind: depth_integrated_flux, x_m: 0.2}]' > /dev/null 2>&1").c_str()), 0);
+  const io::TimeSeries probes = io::read_csv_time_series(out / "probes.csv");
+  const std::vector<double>& q = probes.column("q_mid_m2_per_s");
+  ASSERT_EQ(q.size(), 5u);
+  EXPECT_EQ(q.front(), 0.0);
+  for (double v : q) EXPECT_LT(std::abs(v), 0.2 * 0.01) << "more than 1 cm/s over the 0.2 m depth";
+}
+
 // `flume check` warns about the seed's repulsive wall strength, which let particles through the LNEC
 // paddle and face, and not about the study's corrected walls (hardened, with the pressure term).
 TEST(FlumeCommand, CheckWarnsAboutTheSeedWallStrength) {
