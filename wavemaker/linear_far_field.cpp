@@ -78,6 +78,10 @@ double LinearFarField::incident_elevation_m() const {
   return 0.5 * (far_.gauge_elevation_m(far_interface_gauge_) - face_.gauge_elevation_m(face_gauge_));
 }
 
+double LinearFarField::mirror_flux_m2_per_s(double u, double u_inlet) const {
+  return far_.flux_m2_per_s(config_.interface_x_m - config_.inlet_gauge_distance_m, u, -u_inlet);
+}
+
 double LinearFarField::inlet_target_elevation_m() const {
   return far_.gauge_elevation_m(far_mirror_gauge_) - face_.gauge_elevation_m(face_inlet_gauge_);
 }

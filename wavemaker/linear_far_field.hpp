@@ -59,6 +59,11 @@ class LinearFarField {
   // eta_F(x_i) - eta_I: what the far field holds at the interface besides the incident wave (the wave
   // sent back towards the paddle and the inlet's near field) [m].
   double returned_elevation_m() const;
+  // The far field at x_i - x_g, where tau's mirror gauge sits (the two-signal inlet's far section,
+  // two_signal_inlet.hpp): the elevation, and the flux with the real paddle's and the inlet's
+  // velocities held now (LinearFlume::flux_m2_per_s; the inlet moves away from the far field's water).
+  double mirror_elevation_m() const { return far_.gauge_elevation_m(far_mirror_gauge_); }
+  double mirror_flux_m2_per_s(double paddle_velocity_m_per_s, double inlet_velocity_m_per_s) const;
 
   double time_s() const { return far_.time_s(); }
   double valid_until_s() const { return config_.valid_until_s; }

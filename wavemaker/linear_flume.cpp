@@ -68,11 +68,12 @@ void LinearFlume::step(double u, double dt, double v) {
   time_s_ += dt;
 }
 
-double LinearFlume::flux_m2_per_s(double x, double u) const {
+double LinearFlume::flux_m2_per_s(double x, double u, double v) const {
   const double d = config_.depth_m, l = config_.length_m, g = config_.gravity_m_per_s2;
-  double sum = u * d * (1.0 - x / l);
+  double sum = u * d - (u + v) * d * x / l;
   for (std::size_t i = 0; i < eta_.size(); ++i) {
-    const double rate = omega_[i] * omega_[i] / g * psi_[i] + beta_[i] * u;   // d eta_i / dt
+    const double ends = i % 2 == 0 ? u - v : u + v;   // mode i + 1: (-1)^(i+1) v
+    const double rate = omega_[i] * omega_[i] / g * psi_[i] + beta_[i] * ends;   // d eta_i / dt
     sum -= rate * std::sin(kappa_[i] * x) / kappa_[i];
   }
   return sum;

@@ -38,10 +38,11 @@ class LinearFlume {
   // eta(x) for 0 <= x <= l [m].
   double elevation_m(double x_m) const;
   // The depth-integrated flux Q(x) = integral of u dz [m^2/s] for 0 <= x <= l with the paddle velocity u
-  // held now (the far end fixed), from continuity d eta/dt + dQ/dx = 0 and Q(0) = u d:
-  //   Q(x) = u d (1 - x/l) - sum_i [(omega_i^2/g) psi_i + beta_i u] sin(kappa_i x) / kappa_i.
+  // and the far end's velocity v into the water held now, from continuity d eta/dt + dQ/dx = 0 and
+  // Q(0) = u d (so Q(l) = -v d):
+  //   Q(x) = u d - (u + v) d x/l - sum_i [(omega_i^2/g) psi_i + beta_i (u + (-1)^i v)] sin(kappa_i x) / kappa_i.
   // A right-going progressive wave has Q = c eta, a left-going one Q = -c eta (c = omega/k).
-  double flux_m2_per_s(double x_m, double paddle_velocity_m_per_s) const;
+  double flux_m2_per_s(double x_m, double paddle_velocity_m_per_s, double far_end_velocity_m_per_s = 0.0) const;
   // A gauge at x_m (fixed) or at X + x_m (moving with the paddle): register once, read fast.
   int add_gauge(double x_m, bool moves_with_paddle);
   double gauge_elevation_m(int gauge) const;

@@ -1,5 +1,7 @@
 #include "wavemaker/piston_controller.hpp"
 
+#include "wavemaker/state_bytes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -32,17 +34,9 @@ const PistonControllerConfig& validated(const PistonControllerConfig& c) {
 }
 
 template <class T>
-void put(std::vector<std::byte>& out, const T& v) {
-  const std::size_t at = out.size();
-  out.resize(at + sizeof(T));
-  std::memcpy(out.data() + at, &v, sizeof(T));
-}
+void put(std::vector<std::byte>& out, const T& v) { put_state(out, v); }
 template <class T>
-void get(std::span<const std::byte>& in, T& v) {
-  if (in.size() < sizeof(T)) throw std::invalid_argument("wavemaker: controller state bytes are truncated");
-  std::memcpy(&v, in.data(), sizeof(T));
-  in = in.subspan(sizeof(T));
-}
+void get(std::span<const std::byte>& in, T& v) { get_state(in, v, "wavemaker: controller state bytes are truncated"); }
 
 }  // namespace
 

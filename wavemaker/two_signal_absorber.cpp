@@ -54,7 +54,10 @@ TwoSignalAbsorber::TwoSignalAbsorber(const TwoSignalAbsorberConfig& c) : config_
     const double ramp = std::clamp((kh_zero - kh) / (kh_zero - c.full_response_kh), 0.0, 1.0);
     const double window = 0.5 - 0.5 * std::cos(std::numbers::pi * ramp);
     const double hs = piston_height_to_stroke(kh);
-    const std::complex<double> delay = std::polar(1.0, -k * xs + 0.5 * omega * dt);
+    const double half = 0.5 * omega * dt, sinc = std::sin(half) / half;
+    const std::complex<double> delay = c.hold == VelocityHold::zero_order
+                                           ? std::polar(1.0, -k * xs + half)
+                                           : std::polar(1.0 / (sinc * sinc), -k * xs + 2.0 * half);
     fe[j] = -(omega / (2.0 * hs)) * window * delay;
     fq[j] = (k / (2.0 * hs)) * window * delay;
     if (j == n / 2) {   // the Nyquist bin of a real signal is real

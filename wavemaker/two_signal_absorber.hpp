@@ -7,18 +7,24 @@
 //   U(omega) = -(omega / (2 H/S)) e^{-i k x_s} eta(x_s) + (k / (2 H/S)) e^{-i k x_s} Q(x_s):
 // zero-phase factors times a propagation delay of at least x_s / sqrt(g h), the lead time a gauge on
 // the piston lacks. Each becomes a causal FIR kernel at a fixed sample step dt: the response (with
-// e^{i omega dt/2} for the hold of U) sampled on an FFT grid, full up to kh = full_response_kh and
+// the inverse of the velocity's hold between samples: e^{i omega dt/2} for a zero-order hold,
+// e^{i omega dt} / sinc^2(omega dt/2) for the ramp from one sample's velocity to the next) sampled on an FFT grid, full up to kh = full_response_kh and
 // tapered by a raised cosine to zero at taper_ratio times that, transformed (Eigen's FFT), its part at
 // negative times dropped and the rest cut at kernel_duration_s. The dropped part limits |R|: at
 // h = 0.325 m, T/200, 8 s kernels, x_s = 3 h, packets in the modal flume come back with 0.08-0.24 %
 // over kh 0.3-2 (tests/wavemaker/two_signal_absorber_test.cpp).
-// Not yet an option of any scene: the SPH near field has no flux probe, and the kernels pass steady
-// signals (zero-frequency gains -sqrt(g h)/(2 h) on eta and 1/(2 h) on Q) that a drift loop must hold.
+// The kernels pass steady signals (zero-frequency gains -sqrt(g h)/(2 h) on eta and 1/(2 h) on Q): the
+// hybrid inlet that uses them (two_signal_inlet.hpp) holds them with a drift loop.
 
 #include <cstddef>
 #include <vector>
 
 namespace coflume::wavemaker {
+
+// How the velocity goes from one sample to the next: held (a step at each sample), or ramped linearly
+// from the last sample's velocity to this one's over the following sample step (continuous, one step
+// later; what a piston that must not jerk the fluid needs).
+enum class VelocityHold { zero_order, ramp };
 
 struct TwoSignalAbsorberConfig {
   double depth_m = 0.0;                // h > 0
@@ -27,6 +33,7 @@ struct TwoSignalAbsorberConfig {
   double kernel_duration_s = 8.0;      // the kernels' length (taps = round(duration / dt))
   double full_response_kh = 4.0;       // the response is whole below this kh ...
   double taper_ratio = 1.5;            // ... and zero above taper_ratio times it (> 1)
+  VelocityHold hold = VelocityHold::zero_order;
   double gravity_m_per_s2 = 9.81;
 };
 

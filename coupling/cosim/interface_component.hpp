@@ -11,23 +11,32 @@
 //   paddle_u_m_s        2  input   m/s  real paddle velocity at the end of the step
 //   eta_inlet_m         3  input   m    near-field elevation at the inlet's gauge (far_field.inlet_gauge_distance_m
 //                                       in front of it), at the step's start
+//   q_inlet_m2_per_s    4  input   m2/s near-field depth-integrated flux at the inlet's gauge (two-signal inlet only)
 //   eta_paddle_gauge_m 10  output  m    far-field elevation at the real paddle's absorption gauge
 //   inlet_x_m          11  output  m    inlet piston displacement (positive into the near field)
 //   inlet_u_m_s        12  output  m/s  inlet piston velocity
 //   eta_incident_m     13  output  m    eta_I: the wave arriving at x_i from the paddle side
 //   eta_returned_m     14  output  m    the far field at x_i less eta_I (what the inlet sends back)
 //   eta_<probe>_m    20+i  output  m    far-field elevation at each probe (0 <= x <= x_i)
-// A step from t to t + h (Gauss-Seidel: real controller, interface, near field): the inlet controller
-// steps with the near-field elevation and eta_I of time t; then the far field steps with the mean of
-// each piston's velocity at both ends of the step (trapezoidal, as LinearFlumeComponent).
+// The inlet is one of two kinds:
+//   filter      a wavemaker::PistonController with target_from_input: U = G (tau - eta_m), tau the far
+//               field's 2 eta_I at the gauge (linear_far_field.hpp);
+//   two_signal  a wavemaker::TwoSignalInlet (two_signal_inlet.hpp, when `two_signal` is set): eta and Q at
+//               the near-field gauge and at the far field's mirror point x_i - x_g, x_g the section distance.
+// A step from t to t + h (Gauss-Seidel: real controller, interface, near field): the inlet steps with
+// the near field's signals and the far field's of time t; then the far field steps with the mean of
+// the real paddle's velocity at both ends of the step (trapezoidal, as LinearFlumeComponent) and the
+// inlet's mean velocity over it (the controller's trapezoid; the two-signal inlet's exact mean).
 // State: the held inputs, both velocities at the step's start, the far field's modal state and the
-// inlet controller's state; restoring it and stepping on is bit-identical.
+// inlet's state; restoring it and stepping on is bit-identical.
 
 #include "coupling/cosim/component.hpp"
 #include "wavemaker/linear_far_field.hpp"
 #include "wavemaker/piston_controller.hpp"
+#include "wavemaker/two_signal_inlet.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +52,10 @@ struct InterfaceComponentConfig {
   double paddle_gauge_distance_m = 0.0;  // the real paddle's absorption gauge
   bool paddle_gauge_moves = true;
   std::vector<FarFieldProbe> probes;
-  wavemaker::PistonControllerConfig inlet;  // built into wavemaker::inlet_controller_config
+  wavemaker::PistonControllerConfig inlet;  // the filter inlet, built into wavemaker::inlet_controller_config
+  // The two-signal inlet instead (its absorber's depth, section distance and gravity are the far
+  // field's: depth_m, inlet_gauge_distance_m, gravity_m_per_s2).
+  std::optional<wavemaker::TwoSignalInletConfig> two_signal;
 };
 
 class InterfaceComponent final : public Component {
@@ -53,7 +65,10 @@ class InterfaceComponent final : public Component {
   ~InterfaceComponent() override;
 
   const wavemaker::LinearFarField& far_field() const { return far_; }
-  const wavemaker::PistonController& inlet() const { return *inlet_; }
+  // The filter inlet (std::logic_error for a two-signal one) and the two-signal inlet (nullptr for a
+  // filter one).
+  const wavemaker::PistonController& inlet() const;
+  const wavemaker::TwoSignalInlet* two_signal_inlet() const { return two_.get(); }
   const InterfaceComponentConfig& config() const { return config_; }
 
  protected:
@@ -72,9 +87,10 @@ class InterfaceComponent final : public Component {
   InterfaceComponentConfig config_;
   wavemaker::LinearFarField far_;
   std::unique_ptr<wavemaker::PistonController> inlet_;
+  std::unique_ptr<wavemaker::TwoSignalInlet> two_;
   int paddle_gauge_ = -1;
   std::vector<int> probe_gauges_;
-  double x_end_m_ = 0.0, u_end_m_s_ = 0.0, eta_inlet_m_ = 0.0;  // inputs
+  double x_end_m_ = 0.0, u_end_m_s_ = 0.0, eta_inlet_m_ = 0.0, q_inlet_m2_s_ = 0.0;  // inputs
   double u_start_m_s_ = 0.0, inlet_u_start_m_s_ = 0.0;         // velocities at the coming step's start
 };
 

@@ -12,6 +12,7 @@ namespace {
 constexpr ValueReference paddle_x_reference = 1;
 constexpr ValueReference paddle_u_reference = 2;
 constexpr ValueReference paddle_gauge_reference = 10;
+constexpr ValueReference paddle_gauge_flux_reference = 11;
 constexpr ValueReference first_probe_reference = 20;
 }  // namespace
 
@@ -22,7 +23,9 @@ ComponentDescription LinearFlumeComponent::make_description(const LinearFlumeCom
                          {{"paddle_x_m", paddle_x_reference, Causality::input, "m", 0.0, "paddle displacement"},
                           {"paddle_u_m_s", paddle_u_reference, Causality::input, "m/s", 0.0, "paddle velocity"},
                           {"eta_paddle_gauge_m", paddle_gauge_reference, Causality::output, "m", 0.0,
-                           "elevation at the absorption gauge"}}};
+                           "elevation at the absorption gauge"},
+                          {"q_paddle_gauge_m2_per_s", paddle_gauge_flux_reference, Causality::output, "m2/s", 0.0,
+                           "depth-integrated flux at the absorption gauge"}}};
   for (std::size_t i = 0; i < config.probes.size(); ++i) {
     d.variables.push_back({"eta_" + config.probes[i].name + "_m", first_probe_reference + static_cast<ValueReference>(i),
                            Causality::output, "m", 0.0, fmt::format("elevation at x = {} m", config.probes[i].x_m)});
@@ -68,6 +71,9 @@ void LinearFlumeComponent::do_get_real(std::span<const ValueReference> reference
       values[i] = u_end_m_s_;
     } else if (r == paddle_gauge_reference) {
       values[i] = flume_.gauge_elevation_m(paddle_gauge_);
+    } else if (r == paddle_gauge_flux_reference) {
+      const double x = config_.paddle_gauge_distance_m + (config_.paddle_gauge_moves ? flume_.paddle_position_m() : 0.0);
+      values[i] = flume_.flux_m2_per_s(x, u_start_m_s_);
     } else {
       values[i] = flume_.gauge_elevation_m(probe_gauges_[r - first_probe_reference]);
     }

@@ -7,6 +7,8 @@
 //   paddle_u_m_s        2  input   m/s  paddle velocity at the end of the step
 //   eta_paddle_gauge_m 10  output  m    elevation at the absorption gauge (paddle_gauge_distance_m in
 //                                       front of the paddle, moving with it if paddle_gauge_moves)
+//   q_paddle_gauge_m2_per_s 11 output m2/s depth-integrated flux there (LinearFlume::flux_m2_per_s, with the
+//                                       paddle velocity at the end of the step)
 //   eta_<probe>_m  20+i    output  m    elevation at each fixed probe, in the order configured
 // The inputs are values at the end of the step (Gauss-Seidel, controller first); the component keeps
 // those of the previous step as the values at its start. LinearFlume's exact zero-order-hold step

@@ -1,6 +1,7 @@
 #include "coupling/cosim/sph_fluid_component.hpp"
 
 #include "sph/physics/mdbc_walls.hpp"
+#include "sph/probes/depth_integrated_flux.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -40,7 +41,7 @@ double gauge_reading(const sph::PaddleSurfaceElevationSpec& gauge, const sph::Fl
 
 SphFluidComponentResult make_sph_fluid_component(
     sph::FluidSetup setup, std::optional<sph::PaddleSurfaceElevationSpec> paddle_gauge,
-    double paddle_rest_x_m, bool tare, std::optional<double> known_tare_m) {
+    double paddle_rest_x_m, bool tare, std::optional<double> known_tare_m, bool gauge_flux) {
   sph::Fluid fluid(std::move(setup));
   std::vector<FluidOutput<sph::Fluid>> outputs;
   double tare_m = 0.0;
@@ -51,6 +52,15 @@ SphFluidComponentResult make_sph_fluid_component(
                        [gauge = *paddle_gauge, paddle_rest_x_m, tare_m](const sph::Fluid& f) {
                          return gauge_reading(gauge, f, paddle_rest_x_m) - tare_m;
                        }});
+    if (gauge_flux) {
+      outputs.push_back({"q_paddle_m2_per_s", "m2/s", [gauge = *paddle_gauge, paddle_rest_x_m](const sph::Fluid& f) {
+                           const sph::ProbeContext context = probe_context(f, paddle_rest_x_m);
+                           return sph::depth_integrated_flux_m2_per_s(context, sph::gauge_x_m(gauge, context),
+                                                                      gauge.z_bottom_m, gauge.z_top_m);
+                         }});
+    }
+  } else if (gauge_flux) {
+    throw std::invalid_argument("make_sph_fluid_component: a flux at the paddle gauge needs a paddle gauge");
   }
   return {std::make_unique<SphFluidComponent>(std::move(fluid), std::move(outputs), "coflume_sph_fluid"),
           tare_m};

@@ -41,9 +41,10 @@ class SphSide final : public FluidSide {
     // measured again (a manifest from before the tare was recorded).
     const bool skip_settle = resume && (!tare || resume->paddle_gauge_tare_m.has_value());
     if (skip_settle) setup.physics.settle_s = 0.0;
+    gauge_flux_ = scene.fluid == "hybrid" && scene.hybrid.inlet.absorber == "two_signal";
     made_ = cosim::make_sph_fluid_component(std::move(setup), paddle_gauge(probes_), rest_x_m_,
                                             scene.coupling.tare_paddle_gauge,
-                                            skip_settle ? resume->paddle_gauge_tare_m : std::nullopt);
+                                            skip_settle ? resume->paddle_gauge_tare_m : std::nullopt, gauge_flux_);
     fluid_ = made_.component.get();
     const sph::ProbeContext context = cosim::probe_context(fluid_->fluid(), rest_x_m_);
     for (const auto& p : probes_) sph::validate(p, context);
@@ -54,6 +55,7 @@ class SphSide final : public FluidSide {
   std::string paddle_gauge_output() const override {
     return paddle_gauge(probes_) ? "eta_paddle_m" : "";
   }
+  std::string paddle_gauge_flux_output() const override { return gauge_flux_ ? "q_paddle_m2_per_s" : ""; }
   const std::vector<io::SignalSpec>& probe_signals() const override { return probe_signals_; }
   void read_probes(std::span<double> row) const override {
     const sph::ProbeContext context = cosim::probe_context(fluid_->fluid(), rest_x_m_);
@@ -108,6 +110,7 @@ class SphSide final : public FluidSide {
  private:
   std::vector<sph::ProbeSpec> probes_;
   double rest_x_m_;
+  bool gauge_flux_ = false;
   std::size_t particles_ = 0;
   cosim::SphFluidComponentResult made_;
   const cosim::SphFluidComponent* fluid_ = nullptr;
@@ -200,6 +203,7 @@ class HybridSide final : public FluidSide {
     c.far_field = scene::far_field_config(scene);
     columns_ = linear_probe_columns(h.far_probes, c.paddle_gauge_distance_m, c.probes);
     c.inlet = scene::inlet_controller_request(h.inlet);
+    if (h.inlet.absorber == "two_signal") c.two_signal = scene::two_signal_inlet_config(scene);
     try {
       interface_ = std::make_unique<cosim::InterfaceComponent>(c);
     } catch (const std::invalid_argument& e) {
@@ -221,6 +225,7 @@ class HybridSide final : public FluidSide {
   std::unique_ptr<cosim::Component> take_component() override { return near_.take_component(); }
   std::unique_ptr<cosim::Component> take_interface() override { return std::move(interface_); }
   std::string paddle_gauge_output() const override { return near_.paddle_gauge_output(); }
+  std::string paddle_gauge_flux_output() const override { return near_.paddle_gauge_flux_output(); }
   const std::vector<io::SignalSpec>& probe_signals() const override { return probe_signals_; }
   void read_probes(std::span<double> row) const override {
     iface_->get_real(references_, row.first(references_.size()));
@@ -241,7 +246,8 @@ class HybridSide final : public FluidSide {
                    {"far_field_modes", iface_->far_field().far_field().mode_count()},
                    {"face_model_modes", iface_->far_field().face_model().mode_count()},
                    {"face_model_length_m", iface_->far_field().face_model().config().length_m},
-                   {"inlet_gauge_distance_m", request_.inlet_gauge_distance_m}};
+                   {"inlet_gauge_distance_m", request_.inlet_gauge_distance_m},
+                   {"inlet_absorber", request_.inlet.absorber}};
     return j;
   }
   std::size_t size() const override { return near_.size(); }

@@ -38,6 +38,8 @@ class FluidSide {
   // The output the controller's measured elevation comes from ("" when the fluid has none); for the
   // hybrid fluid, the near field's inlet gauge (the interface's input).
   virtual std::string paddle_gauge_output() const = 0;
+  // The flux through that gauge's line ("" unless the hybrid's two-signal inlet reads it).
+  virtual std::string paddle_gauge_flux_output() const { return ""; }
 
   virtual const std::vector<io::SignalSpec>& probe_signals() const = 0;
   virtual void read_probes(std::span<double> row) const = 0;

@@ -136,6 +136,8 @@ class CoupledRun {
     master_.add_component("fluid", fluid_->take_component());
     if (hybrid) {
       master_.connect("fluid." + fluid_->paddle_gauge_output(), "interface.eta_inlet_m");
+      if (const std::string q = fluid_->paddle_gauge_flux_output(); !q.empty())
+        master_.connect("fluid." + q, "interface.q_inlet_m2_per_s");
       master_.connect("interface.inlet_x_m", "fluid.paddle_x_m");
       master_.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
     }

@@ -248,7 +248,17 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s, std
                        "fewer)\n", s.whole_flume_estimated ? "about " : "",
                        s.whole_flume_particles, s.whole_flume_particles - static_cast<double>(total),
                        total ? s.whole_flume_particles / static_cast<double>(total) : 0.0);
-    if (const double t = shortest_generated_period_s(scene); scene.coupling.communication_step == "fixed" &&
+    if (h.inlet.absorber == "two_signal") {
+      const wavemaker::TwoSignalInletConfig c = scene::two_signal_inlet_config(scene);
+      out += fmt::format("inlet:          two_signal: elevation and flux {:g} m ({:.3g} d) in front of the inlet and behind "
+                         "it in the far field, sampled every {:.3g} s, kernels {:.3g} s long, drift {}\n",
+                         h.inlet_gauge_distance_m, h.inlet_gauge_distance_m / h.far_depth_m, c.absorber.sample_step_s,
+                         c.absorber.kernel_duration_s, c.drift.method);
+    } else {
+      out += fmt::format("inlet:          filter ({}, gauge {:g} m in front of the inlet), drift {}\n",
+                         h.inlet.absorption.filter, h.inlet_gauge_distance_m, h.inlet.drift.method);
+    }
+    if (const double t = shortest_generated_period_s(scene); h.inlet.absorber == "filter" && scene.coupling.communication_step == "fixed" &&
                                                              std::isfinite(t) && scene.coupling.step_s > t / 1000.0)
       out += fmt::format("WARNING:        coupling.step_s = {:g} s is longer than T/1000 of the shortest generated wave "
                          "(T = {:.3g} s): the hybrid inlet's explicit loop then adds to its |R| (5.5-7 % at T/100 "

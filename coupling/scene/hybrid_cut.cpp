@@ -86,6 +86,57 @@ bool probe_in_front(const ProbeRequest& p, double interface_x) {
   return false;
 }
 
+
+// The two-signal inlet's sections (wavemaker/two_signal_inlet.hpp): the far one x_s behind the
+// interface keeps 2 d of far field before the paddle (whose evanescent modes the separation would
+// read), the near one x_s in front of it lies in the domain over the same flat bed (the separation is
+// a flat-bed one), and the communication step does not skip its samples.
+void check_two_signal_sections(const Scene& s, const LoadContext& ctx, const YAML::Node& root, double bed0) {
+  const HybridRequest& h = s.hybrid;
+  const YAML::Node hn = root["hybrid"];
+  const double d = h.far_depth_m, xs = h.inlet_gauge_distance_m, d0 = s.d0_m;
+  const double xi = s.geometry.paddle.rest_x_m + h.interface_x_m;
+  if (!(xs + 2.0 * d <= h.interface_x_m))
+    fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+         fmt::format("expected at most interface_x_m - 2 d = {:g} m for the two-signal inlet (its far section lies "
+                     "x_s behind the interface and must keep 2 d = {:g} m from the paddle); got {:g} m",
+                     h.interface_x_m - 2.0 * d, 2.0 * d, xs));
+  if (!(xi + xs < s.geometry.domain.x_max_m))
+    fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+         fmt::format("expected the two-signal inlet's near section (x = {:g} m) inside the domain (to x = {:g} m)", xi + xs,
+                     s.geometry.domain.x_max_m));
+  const int samples = static_cast<int>(std::min(4000.0, std::ceil(xs / d0)));
+  for (int k = 0; k <= samples; ++k) {
+    const double x = xi + xs * k / std::max(samples, 1);
+    const auto bed = bed_at(s.geometry.fills, x);
+    if (!bed || std::abs(*bed - bed0) > 0.5 * d0)
+      fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+           fmt::format("expected the flat bed (z = {:g} m) under the two-signal inlet's near section, from the interface "
+                       "to x = {:g} m: {} at x = {:g} m; move the interface away from the structure or shorten the section "
+                       "distance",
+                       bed0, xi + xs, bed ? fmt::format("the bed is at z = {:g} m", *bed) : std::string("no water"), x));
+  }
+  for (const auto& w : s.geometry.walls)
+    for (const auto& p : w.points)
+      if (p.x() > xi && p.x() < xi + xs && p.y() < s.still_water_level_m && std::abs(p.y() - bed0) > 0.5 * d0)
+        fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+             fmt::format("expected no structure between the interface and the two-signal inlet's near section (x = {:g} "
+                         "m): wall '{}' has a point at ({:g}, {:g}) m",
+                         xi + xs, w.name, p.x(), p.y()));
+  wavemaker::TwoSignalInletConfig c;
+  try {
+    c = two_signal_inlet_config(s);
+    const wavemaker::TwoSignalInlet check(c);
+  } catch (const std::invalid_argument& e) {
+    fail(ctx, hn["inlet"]["two_signal"], "hybrid.inlet.two_signal", e.what());
+  }
+  if (s.coupling.communication_step == "fixed" && s.coupling.step_s > c.absorber.sample_step_s * (1.0 + 1e-9))
+    fail(ctx, root["coupling"]["step_s"], "coupling.step_s",
+         fmt::format("expected at most the two-signal inlet's sample step, {:g} s (a longer communication step skips "
+                     "its samples); got {:g} s",
+                     c.absorber.sample_step_s, s.coupling.step_s));
+}
+
 }  // namespace
 
 void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
@@ -187,17 +238,23 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
          fmt::format("expected the paddle's absorption gauge '{}' ({:g} m in front of it) in the far field, before the "
                      "interface",
                      gauge->name, gauge->offset_m));
-  if (h.inlet_gauge_distance_m == 0.0) h.inlet_gauge_distance_m = gauge ? gauge->offset_m : 0.0;
+  const bool two_signal = h.inlet.absorber == "two_signal";
+  if (h.inlet_gauge_distance_m == 0.0)
+    h.inlet_gauge_distance_m = two_signal ? 5.0 * h.far_depth_m : gauge ? gauge->offset_m : 0.0;
   if (!(h.inlet_gauge_distance_m < h.interface_x_m))
     fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
          fmt::format("expected less than interface_x_m = {:g} m", h.interface_x_m));
-  // The inlet's absorber as the interface will build it: its own checks, here, so that `flume check`
-  // refuses what the run would.
-  try {
-    const wavemaker::PistonController check(
-        wavemaker::inlet_controller_config(inlet_controller_request(h.inlet), far_field_config(s)));
-  } catch (const std::invalid_argument& e) {
-    fail(ctx, hn["inlet"], "hybrid.inlet", e.what());
+  if (two_signal) {
+    check_two_signal_sections(s, ctx, root, *bed0);
+  } else {
+    // The inlet's absorber as the interface will build it: its own checks, here, so that `flume check`
+    // refuses what the run would.
+    try {
+      const wavemaker::PistonController check(
+          wavemaker::inlet_controller_config(inlet_controller_request(h.inlet), far_field_config(s)));
+    } catch (const std::invalid_argument& e) {
+      fail(ctx, hn["inlet"], "hybrid.inlet", e.what());
+    }
   }
   ProbeRequest inlet;
   inlet.name = "inlet_gauge";
@@ -257,6 +314,23 @@ wavemaker::PistonControllerConfig inlet_controller_request(const HybridInletRequ
   c.absorption = inlet.absorption;
   c.drift = inlet.drift;
   c.solver = inlet.solver;
+  return c;
+}
+
+wavemaker::TwoSignalInletConfig two_signal_inlet_config(const Scene& s) {
+  const HybridRequest& h = s.hybrid;
+  const TwoSignalInletRequest& r = h.inlet.two_signal;
+  const double d = h.far_depth_m, g = s.physics.gravity_m_s2;
+  wavemaker::TwoSignalInletConfig c;
+  c.absorber.depth_m = d;
+  c.absorber.section_distance_m = h.inlet_gauge_distance_m;
+  c.absorber.gravity_m_per_s2 = g;
+  c.absorber.sample_step_s = r.sample_step_s > 0.0 ? r.sample_step_s : wavemaker::two_signal_default_sample_step_s(d, g);
+  c.absorber.kernel_duration_s =
+      r.kernel_duration_s > 0.0 ? r.kernel_duration_s : wavemaker::two_signal_default_kernel_duration_s(d, g);
+  c.absorber.full_response_kh = r.full_response_kh;
+  c.absorber.taper_ratio = r.taper_ratio;
+  c.drift = r.drift;
   return c;
 }
 

@@ -4,6 +4,7 @@
 
 #include "coupling/scene/scene.hpp"
 #include "wavemaker/linear_far_field.hpp"
+#include "wavemaker/two_signal_inlet.hpp"
 
 namespace coflume::scene {
 
@@ -20,7 +21,9 @@ inline constexpr double kMaxFarFieldModes = 1e7;
 // inlet's gauge, "inlet_gauge", first among the near field's probes; and cuts the geometry: the paddle
 // moves to the interface, the fills keep x >= the interface, the walls keep as much behind it as
 // the whole flume has behind its paddle, and the lattice stays the whole flume's. The whole flume is
-// kept in hybrid.whole_geometry. Throws SceneError naming the key.
+// kept in hybrid.whole_geometry. For the two-signal inlet the section distance defaults to 5 d and must
+// leave 2 d of far field behind its far section, the bed must stay flat under its near section, and a
+// fixed communication step must not exceed its sample step. Throws SceneError naming the key.
 void cut_for_hybrid(Scene& scene, const LoadContext& ctx, const YAML::Node& root);
 
 // What a cut hybrid scene asks of the interface (coupling/cosim/interface_component.hpp): its far field
@@ -28,6 +31,9 @@ void cut_for_hybrid(Scene& scene, const LoadContext& ctx, const YAML::Node& root
 // absorption, drift and solver (wavemaker::inlet_controller_config adds the rest).
 wavemaker::LinearFarFieldConfig far_field_config(const Scene& hybrid);
 wavemaker::PistonControllerConfig inlet_controller_request(const HybridInletRequest& inlet);
+// The two-signal inlet's configuration for hybrid.inlet.absorber two_signal: the far depth, the section
+// distance hybrid.inlet_gauge_distance_m, the scene's gravity, the depth-scaled defaults for 0.
+wavemaker::TwoSignalInletConfig two_signal_inlet_config(const Scene& hybrid);
 
 // The same scene as the whole flume in SPH (fluid sph, the whole geometry and probes): what the
 // hybrid saves is measured against it (flume check).

@@ -69,16 +69,37 @@ inline wavemaker::AbsorptionConfig inlet_absorption_default() {
   return c;
 }
 
+// The two-signal inlet (wavemaker/two_signal_inlet.hpp): 0 for the sample step and kernel length
+// takes the depth-scaled defaults; no drift loop by default (in linear theory the inlet is transparent
+// and its position bounded without one, and a loop's high-pass costs about 2 zeta T / T_c of a wave of
+// period T).
+inline wavemaker::DriftConfig two_signal_drift_default() {
+  wavemaker::DriftConfig c;
+  c.method = "none";
+  return c;
+}
+
+struct TwoSignalInletRequest {
+  double sample_step_s = 0.0;
+  double kernel_duration_s = 0.0;
+  double full_response_kh = 4.0;
+  double taper_ratio = 1.5;
+  wavemaker::DriftConfig drift = two_signal_drift_default();
+};
+
 struct HybridInletRequest {
+  std::string absorber = "filter";   // filter | two_signal
   wavemaker::AbsorptionConfig absorption = inlet_absorption_default();
   wavemaker::DriftConfig drift;
   wavemaker::OdeSolverConfig solver;
+  TwoSignalInletRequest two_signal;
 };
 
 struct HybridRequest {
   double interface_x_m = 0.0;            // from the paddle's rest position; the loader rounds it to whole d0
   double modes_per_depth = 80.0;         // kappa_max d of the far field
-  double inlet_gauge_distance_m = 0.0;   // 0: the paddle's absorption gauge offset (the loader fills it in)
+  double inlet_gauge_distance_m = 0.0;   // 0: the paddle's absorption gauge offset, or 5 d for the two-signal
+                                         // inlet (the loader fills it in)
   HybridInletRequest inlet;
   // Filled in by the loader (the cut, coupling/scene/hybrid_cut.cpp):
   double far_depth_m = 0.0;              // still water over the flat bed from the paddle to the interface

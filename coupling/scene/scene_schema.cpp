@@ -310,10 +310,10 @@ Section<wavemaker::AbsorptionConfig> absorption_section(const wavemaker::Absorpt
                 {"shallow_water_gain", "rational_fit", "user_rational"});
 }
 
-Section<wavemaker::DriftConfig> drift_section() {
+Section<wavemaker::DriftConfig> drift_section(const std::string& default_method = "pi_position_loop") {
   return Section<wavemaker::DriftConfig>("drift", "Paddle drift correction (docs/theory.md section 3).")
           .selector("method", &wavemaker::DriftConfig::method,
-                    to_strings(wavemaker::known_drift_corrections()), "pi_position_loop",
+                    to_strings(wavemaker::known_drift_corrections()), default_method,
                     "pi_position_loop: X' = U - 2 zeta w_c X - w_c^2 Y; leaky_integrator: "
                     "X' = U - X/tau; event_return: ease back past a threshold; none")
           .real("corner_period_s", &wavemaker::DriftConfig::corner_period_s, "s",
@@ -416,13 +416,35 @@ Section<wavemaker::PistonControllerConfig> controller_section() {
 }
 
 Section<HybridRequest> hybrid_section() {
+  const TwoSignalInletRequest two_default;
+  auto two_signal =
+      Section<TwoSignalInletRequest>(
+          "two_signal",
+          "The two-signal inlet (wavemaker/two_signal_inlet.hpp, docs/theory.md section 7): elevation and "
+          "depth-integrated flux at hybrid.inlet_gauge_distance_m on both sides of the interface, through causal "
+          "kernels of the exact linear absorber.")
+          .real("sample_step_s", &TwoSignalInletRequest::sample_step_s, "s", 0.0, Bounds::non_negative(),
+                "the kernels' sample step; 0: 0.0275 sqrt(d/g) (5 ms at d = 0.325 m); no longer than the "
+                "communication step")
+          .real("kernel_duration_s", &TwoSignalInletRequest::kernel_duration_s, "s", 0.0, Bounds::non_negative(),
+                "the kernels' length; 0: 44 sqrt(d/g) (8 s at d = 0.325 m)")
+          .real("full_response_kh", &TwoSignalInletRequest::full_response_kh, "", two_default.full_response_kh,
+                Bounds::positive(), "the kernels follow the exact absorber up to this kh ...")
+          .real("taper_ratio", &TwoSignalInletRequest::taper_ratio, "", two_default.taper_ratio,
+                Bounds::open_closed(1.0, 10.0), "... and are tapered to zero at this many times it")
+          .section("drift", &TwoSignalInletRequest::drift, drift_section("none"), false);
   auto inlet = Section<HybridInletRequest>(
                    "inlet", "The near field's inlet: a virtual piston at the interface whose absorber passes the far "
                             "field's wave on and absorbs what the near field sends back (docs/theory.md section 7).")
+                   .selector("absorber", &HybridInletRequest::absorber, {"filter", "two_signal"}, "filter",
+                             "filter: the absorption filter on the elevation at the inlet's gauge (2.2-3.0 % "
+                             "re-reflection over kh 0.3-2 at order 4); two_signal: elevation and flux on both sides "
+                             "(0.04-0.3 % at 5 d)")
                    .section("absorption", &HybridInletRequest::absorption, absorption_section(HybridInletRequest{}.absorption),
-                            false)
-                   .section("drift", &HybridInletRequest::drift, drift_section(), false)
-                   .section("solver", &HybridInletRequest::solver, solver_section(), false);
+                            false, {"filter"})
+                   .section("drift", &HybridInletRequest::drift, drift_section(), false, {"filter"})
+                   .section("solver", &HybridInletRequest::solver, solver_section(), false, {"filter"})
+                   .section("two_signal", &HybridInletRequest::two_signal, two_signal, false, {"two_signal"});
   return Section<HybridRequest>("hybrid",
                                 "The hybrid fluid (docs/coupling.md, Hybrid fluid): the modal linear flume from the paddle "
                                 "to the interface, SPH from there on. The geometry is the whole flume; flume cuts it at the "
@@ -433,8 +455,9 @@ Section<HybridRequest> hybrid_section() {
       .real("modes_per_depth", &HybridRequest::modes_per_depth, "", 80.0, Bounds::at_least(10.0),
             "kappa_max d of the far field's modal flumes (80 resolves the near field at a piston face)")
       .real("inlet_gauge_distance_m", &HybridRequest::inlet_gauge_distance_m, "m", 0.0, Bounds::non_negative(),
-            "the inlet absorber's gauge in front of the inlet, in the SPH; 0: the offset of the paddle's "
-            "absorption gauge (the paddle_surface_elevation probe)")
+            "the inlet absorber's gauge in front of the inlet, in the SPH (and for the two-signal inlet the far "
+            "field's section as far behind it); 0: the offset of the paddle's absorption gauge (the "
+            "paddle_surface_elevation probe), or 5 d for the two-signal inlet")
       .section("inlet", &HybridRequest::inlet, inlet, false);
 }
 

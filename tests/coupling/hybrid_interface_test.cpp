@@ -16,6 +16,8 @@
 #include <complex>
 #include <cstdio>
 #include <numbers>
+#include <optional>
+#include <string>
 
 namespace coflume::cosim {
 namespace {
@@ -78,13 +80,46 @@ void connect_whole(Master& m) {
   m.connect("controller.paddle_u_m_s", "fluid.paddle_u_m_s");
 }
 
-void connect_hybrid(Master& m) {
+void connect_hybrid(Master& m, bool two_signal = false) {
+  if (two_signal) m.connect("fluid.q_paddle_gauge_m2_per_s", "interface.q_inlet_m2_per_s");
   m.connect("interface.eta_paddle_gauge_m", "controller.eta_measured_m");
   m.connect("controller.paddle_x_m", "interface.paddle_x_m");
   m.connect("controller.paddle_u_m_s", "interface.paddle_u_m_s");
   m.connect("fluid.eta_paddle_gauge_m", "interface.eta_inlet_m");
   m.connect("interface.inlet_x_m", "fluid.paddle_x_m");
   m.connect("interface.inlet_u_m_s", "fluid.paddle_u_m_s");
+}
+
+// The whole flume (controller -> modal flume of whole_length_m with whole_probes) and the hybrid (the
+// same controller -> interface at xi with far_probes -> modal near field of whole_length_m - xi with
+// near_probes), both to end_s; the filter inlet, or the two-signal one when given.
+struct FlumePair {
+  std::unique_ptr<Master> whole, hybrid;
+  double predicted = 0.0;  // the filter inlet's analytic |R| at the wave's frequency and step (0 for two-signal)
+};
+
+FlumePair flume_pair(const Wave& w, double xi, double whole_length_m, double end_s, std::vector<LinearFlumeProbe> whole_probes,
+                     std::vector<FarFieldProbe> far_probes, std::vector<LinearFlumeProbe> near_probes, double inlet_gauge_m,
+                     const std::optional<wavemaker::TwoSignalInletConfig>& two_signal) {
+  FlumePair p;
+  p.whole = std::make_unique<Master>(MasterOptions{.stop = to_time_point(end_s)});
+  p.whole->add_component("controller", paddle(w));
+  p.whole->add_component("fluid", modal_flume(whole_length_m, std::move(whole_probes), w));
+  connect_whole(*p.whole);
+  InterfaceComponentConfig ic;
+  ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth, .valid_until_s = end_s + 1.0,
+                  .inlet_gauge_distance_m = inlet_gauge_m, .gravity_m_per_s2 = g};
+  ic.probes = std::move(far_probes);
+  ic.inlet = inlet_controller(inlet_gauge_m);
+  ic.two_signal = two_signal;
+  auto interface = std::make_unique<InterfaceComponent>(ic);
+  if (!two_signal) p.predicted = wavemaker::analytic_reflection(interface->inlet(), w.omega, w.period_s / steps_per_period);
+  p.hybrid = std::make_unique<Master>(MasterOptions{.stop = to_time_point(end_s)});
+  p.hybrid->add_component("controller", paddle(w));
+  p.hybrid->add_component("interface", std::move(interface));
+  p.hybrid->add_component("fluid", modal_flume(whole_length_m - xi, std::move(near_probes), w, inlet_gauge_m));
+  connect_hybrid(*p.hybrid, two_signal.has_value());
+  return p;
 }
 
 // Complex amplitude of `series` at omega, least squares over whole periods.
@@ -108,33 +143,30 @@ struct Crossing {
   double predicted;      // |R| of the inlet's absorber at this frequency and step (linear theory)
 };
 
+// The two-signal inlet (wavemaker/two_signal_inlet.hpp) with its depth-scaled sample step and kernels.
+wavemaker::TwoSignalInletConfig two_signal_inlet(const std::string& drift = "none") {
+  wavemaker::TwoSignalInletConfig c;
+  c.absorber.sample_step_s = wavemaker::two_signal_default_sample_step_s(depth_m, g);
+  c.absorber.kernel_duration_s = wavemaker::two_signal_default_kernel_duration_s(depth_m, g);
+  c.drift.method = drift;
+  return c;
+}
+
 // x_i = 3 m; probes 1.5 m before and 2 m after it; the whole flume long enough that its end's reflection
-// is not back at the near probe before the window ends.
-Crossing cross(const Wave& w, double inlet_gauge_m) {
+// is not back at the near probe before the window ends. `two_signal`: that inlet instead of the filter.
+Crossing cross(const Wave& w, double inlet_gauge_m,
+               std::optional<wavemaker::TwoSignalInletConfig> two_signal = std::nullopt) {
   const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0;
   const double start_s = 2.0 * w.period_s + x_near / w.cg + 3.0 * w.period_s;
   const double end_s = start_s + 6.0 * w.period_s;
   const double c_max = std::sqrt(g * depth_m);
   const double length_m = 0.5 * (end_s * c_max + x_near) + 2.0;
 
-  Master whole(MasterOptions{.stop = to_time_point(end_s)});
-  whole.add_component("controller", paddle(w));
-  whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
-  connect_whole(whole);
-
-  InterfaceComponentConfig ic;
-  ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth, .valid_until_s = end_s + 1.0,
-                  .inlet_gauge_distance_m = inlet_gauge_m, .gravity_m_per_s2 = g};
-  ic.probes = {{"far", x_far}};
-  ic.inlet = inlet_controller(inlet_gauge_m);
-  auto interface = std::make_unique<InterfaceComponent>(ic);
-  const double predicted =
-      wavemaker::analytic_reflection(interface->inlet(), w.omega, w.period_s / steps_per_period);
-  Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
-  hybrid.add_component("controller", paddle(w));
-  hybrid.add_component("interface", std::move(interface));
-  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w, inlet_gauge_m));
-  connect_hybrid(hybrid);
+  FlumePair pair = flume_pair(w, xi, length_m, end_s, {{"far", x_far}, {"near", x_near}, {"interface", xi}},
+                              {{"far", x_far}}, {{"near", x_near - xi}}, inlet_gauge_m, two_signal);
+  Master& whole = *pair.whole;
+  Master& hybrid = *pair.hybrid;
+  const double predicted = pair.predicted;
 
   Fit whole_near{w.omega, start_s, end_s}, whole_far = whole_near, hybrid_near = whole_near, hybrid_far = whole_near;
   Fit whole_interface = whole_near, incident = whole_near;
@@ -178,6 +210,73 @@ TEST(HybridInterface, ALinearNearFieldReceivesTheWholeFlumesWaveUpToTheInletAbso
     EXPECT_NEAR(c.far_returned, c.predicted, 0.006) << "kh " << kh << " x_g " << x_g;
     EXPECT_NEAR(c.near_ratio, 1.0, 0.03) << "kh " << kh << " x_g " << x_g;
   }
+}
+
+// The two-signal inlet in the same harness: the sections five depths out on both sides (x_s = 1.625 m),
+// sampled every 0.0275 sqrt(h/g) = 5 ms, kernels 8 s long, no drift loop. Oracle: the whole flume. No
+// wave returns from the near field within the window, so both errors are the generation's: the kernels'
+// truncation (their responses are within 0.03-0.19 % of the exact ones at x_s = 5 h, 0.2-0.7 % at 3 h)
+// and the least-squares fit. Tolerance: under 0.4 % near-field error (amplitude and phase) and sent
+// back, the 3 % and 2 % with room to spare; the filter inlet above gives 2.1-3.0 %.
+TEST(HybridInterface, TheTwoSignalInletPassesTheWholeFlumesWaveWithinFourTenthsOfAPercent) {
+  for (double kh : {0.3, 0.5, 0.75, 1.0, 1.5, 2.0}) {
+    const Crossing c = cross(wave_of(kh), 5.0 * depth_m, two_signal_inlet());
+    std::printf("two-signal kh %.2f: incident error %.4f, near amplitude ratio %.4f, near error %.4f, sent back %.4f\n",
+                kh, c.incident_error, c.near_ratio, c.near_error, c.far_returned);
+    EXPECT_LT(c.near_error, 0.004) << "kh " << kh;
+    EXPECT_LT(c.far_returned, 0.004) << "kh " << kh;
+    EXPECT_NEAR(c.near_ratio, 1.0, 0.004) << "kh " << kh;
+  }
+}
+
+// A wall 4 m behind the interface reflects everything: the wave crosses the interface twice, the real
+// paddle absorbs what comes back (order 4, so a little is sent again), and the whole flume with the
+// same wall is the oracle, sample by sample. kh 1 (T = 1.13 s, H = 0.01 m), 80 s: about 50 periods
+// after the first reflection is back at the far probe. Reported: the rms of hybrid - whole at the far
+// probe (1.5 m from the paddle) and the near probe (2 m behind the interface) over the last 60 s,
+// against the whole flume's rms at the interface, and the inlet's largest |X| and its mean over the
+// last 10 s. Measured: two-signal 0.12 % far, 0.65 % near, |X| <= 5.8 mm, mean 0.38 mm (0.31 mm after
+// 300 s: bounded without a drift loop); the filter inlet 0.36 % and 1.42 %. The test holds the
+// two-signal inlet to 1 % rms and |X| under 10 mm.
+struct WallRun {
+  double far_rms, near_rms, inlet_max_m, inlet_mean_last_m;
+};
+
+WallRun wall_run(std::optional<wavemaker::TwoSignalInletConfig> two_signal, double inlet_gauge_m, double end_s = 80.0) {
+  const Wave w = wave_of(1.0);
+  const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0, wall = xi + 4.0, start_s = 20.0;
+  FlumePair pair = flume_pair(w, xi, wall, end_s, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, {{"far", x_far}},
+                              {{"near", x_near - xi}}, inlet_gauge_m, two_signal);
+  Master& whole = *pair.whole;
+  Master& hybrid = *pair.hybrid;
+  double ref = 0.0, far = 0.0, near = 0.0, x_max = 0.0, x_sum = 0.0;
+  long n = 0, n_last = 0;
+  whole.initialise();
+  hybrid.initialise();
+  while (whole.step()) {
+    EXPECT_TRUE(hybrid.step());
+    const double t = to_seconds(whole.time()), x = hybrid.value("interface.inlet_x_m");
+    x_max = std::max(x_max, std::abs(x));
+    if (t > end_s - 10.0) { x_sum += x; ++n_last; }
+    if (t <= start_s) continue;
+    ref += std::pow(whole.value("fluid.eta_interface_m"), 2);
+    far += std::pow(hybrid.value("interface.eta_far_m") - whole.value("fluid.eta_far_m"), 2);
+    near += std::pow(hybrid.value("fluid.eta_near_m") - whole.value("fluid.eta_near_m"), 2);
+    ++n;
+  }
+  return {std::sqrt(far / ref), std::sqrt(near / ref), x_max, x_sum / static_cast<double>(n_last)};
+}
+
+TEST(HybridInterface, AWallsReflectionCrossesBackThroughTheTwoSignalInletAsInTheWholeFlume) {
+  const WallRun filter = wall_run(std::nullopt, 0.04);
+  const WallRun two = wall_run(two_signal_inlet(), 5.0 * depth_m);
+  for (const auto& [name, r] : {std::pair{"filter", filter}, std::pair{"two-signal", two}})
+    std::printf("wall 4 m behind, kh 1, 80 s, %s inlet: rms error far %.4f near %.4f; inlet |X| max %.2f mm, mean over the "
+                "last 10 s %.3f mm\n",
+                name, r.far_rms, r.near_rms, 1e3 * r.inlet_max_m, 1e3 * r.inlet_mean_last_m);
+  EXPECT_LT(two.far_rms, 0.01);
+  EXPECT_LT(two.near_rms, 0.01);
+  EXPECT_LT(two.inlet_max_m, 0.01);
 }
 
 // An irregular sea through the interface: JONSWAP T_p = 2 s (k_p h = 0.6), gamma 3.3, components over
@@ -238,23 +337,27 @@ TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
   EXPECT_LT(incident, 0.01);
 }
 
-std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s) {
+std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s, bool two_signal = false) {
   const Wave w = wave_of(1.0);
+  const double x_s = two_signal ? 1.0 : 0.0;
   InterfaceComponentConfig ic;
   ic.far_field = {.depth_m = depth_m, .interface_x_m = 2.0, .modes_per_depth = modes_per_depth,
-                  .valid_until_s = valid_until_s, .gravity_m_per_s2 = g};
+                  .valid_until_s = valid_until_s, .inlet_gauge_distance_m = x_s, .gravity_m_per_s2 = g};
   ic.probes = {{"far", 1.0}};
   ic.inlet = inlet_controller();
+  if (two_signal) ic.two_signal = two_signal_inlet("pi_position_loop");
   auto hybrid = std::make_unique<Master>(MasterOptions{.stop = to_time_point(stop_s)});
   hybrid->add_component("controller", paddle(w));
   hybrid->add_component("interface", std::make_unique<InterfaceComponent>(ic));
-  hybrid->add_component("fluid", modal_flume(6.0, {{"near", 1.0}}, w));
-  connect_hybrid(*hybrid);
+  hybrid->add_component("fluid", modal_flume(6.0, {{"near", 1.0}}, w, x_s));
+  connect_hybrid(*hybrid, two_signal);
   return hybrid;
 }
 
 TEST(HybridInterface, ARestoredStateStepsOnBitIdentically) {
-  auto master = short_hybrid(4.0, 4.0);
+  for (bool two_signal : {false, true}) {
+  SCOPED_TRACE(two_signal ? "two-signal inlet" : "filter inlet");
+  auto master = short_hybrid(4.0, 4.0, two_signal);
   master->initialise();
   for (int i = 0; i < 1500; ++i) ASSERT_TRUE(master->step());  // past the wave's arrival at the inlet
   const auto saved = master->save_state();
@@ -272,6 +375,7 @@ TEST(HybridInterface, ARestoredStateStepsOnBitIdentically) {
       ASSERT_EQ(master->value(v), first[k++]) << v << " at step " << i;
   }
   EXPECT_GT(std::abs(first[first.size() - 4]), 1e-4);  // the far probe sees the wave
+  }
 }
 
 TEST(HybridInterface, RefusesARunLongerThanItsFaceModelIsExact) {

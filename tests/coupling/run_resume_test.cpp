@@ -131,18 +131,19 @@ TEST(RunResume, StoppedTwiceAndResumedOnTwoThreadsIsBitIdenticalToAStraightRun) 
   expect_identical_outputs(root / "straight", out);
 }
 
-// The hybrid fluid (the tiny flume cut at 0.5 m): the interface's far field, face model and inlet
-// controller are in the checkpoint, and the resumed run writes the straight run's every byte.
-TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
-  const fs::path root = fresh_dir("hybrid");
+// The hybrid fluid (the tiny flume cut at 0.5 m) stopped after 300 steps and resumed: the interface's
+// far field, face model and inlet are in the checkpoint, and the resumed run writes the straight run's
+// every byte. Returns the resumed run's folder.
+fs::path hybrid_stopped_and_resumed(const std::string& name, const std::string& hybrid_yaml) {
+  const fs::path root = fresh_dir(name);
   std::string text = read_bytes(paddle_flume_scene(root, 0.3, 0.04));
-  text = std::regex_replace(text, std::regex("\nd0_m:"), "\nfluid: hybrid\nhybrid: {interface_x_m: 0.5}\nd0_m:");
+  text = std::regex_replace(text, std::regex("\nd0_m:"), "\nfluid: hybrid\nhybrid: " + hybrid_yaml + "\nd0_m:");
   text = std::regex_replace(text, std::regex("  - \\{name: p_bottom.*\n"), "");
   std::ofstream(root / "scene.yaml") << text;
   const scene::Scene scene = scene::load_scene((root / "scene.yaml").string());
-  ASSERT_EQ(scene.fluid, "hybrid");
+  EXPECT_EQ(scene.fluid, "hybrid");
   const RunResult straight = run_scene(scene, {.out_dir = root / "straight", .threads = 1, .quiet = true});
-  ASSERT_EQ(straight.status, RunStatus::completed);
+  EXPECT_EQ(straight.status, RunStatus::completed);
   const fs::path out = root / "chopped";
   const RunResult first = run_scene(scene, {.out_dir = out, .threads = 2, .quiet = true, .stop_after_steps = 300});
   EXPECT_EQ(first.status, RunStatus::stopped);
@@ -150,6 +151,11 @@ TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
   EXPECT_EQ(last.status, RunStatus::completed);
   EXPECT_EQ(last.steps, straight.steps);
   expect_identical_outputs(root / "straight", out);
+  return out;
+}
+
+TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
+  const fs::path out = hybrid_stopped_and_resumed("hybrid", "{interface_x_m: 0.5}");
   // The far field's probe and the interface's signals are in the series.
   const std::string probes = read_bytes(out / "probes.csv");
   EXPECT_EQ(probes.substr(0, probes.find('\n')), "t_s,eta_paddle_m,inlet_gauge_m,G1_m");  // far field, then near
@@ -157,8 +163,19 @@ TEST(RunResume, HybridRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
   EXPECT_NE(exchange.find("interface.inlet_x_m"), std::string::npos);
   // A replay plays the far field's paddle gauge (not the near field's inlet gauge) back into the
   // controller and gives the recorded paddle motion, bit for bit.
-  const ReplayResult replay = replay_controller({.run_dir = out, .out_dir = root / "replay"});
+  const ReplayResult replay = replay_controller({.run_dir = out, .out_dir = out.parent_path() / "replay"});
   EXPECT_TRUE(replay.identical) << replay.paddle_x_max_abs_difference_m;
+}
+
+// The same with the two-signal inlet (its sections 0.1 m either side of the interface, the most the
+// 0.5 m of far field allows): the kernels' sample history, its ramp and the held flux resume too, and
+// the near field's flux at the inlet gauge reaches the interface.
+TEST(RunResume, HybridTwoSignalRunStoppedAndResumedIsBitIdenticalToAStraightRun) {
+  const fs::path out = hybrid_stopped_and_resumed(
+      "hybrid_two_signal", "{interface_x_m: 0.5, inlet_gauge_distance_m: 0.1, inlet: {absorber: two_signal}}");
+  const std::string exchange = read_bytes(out / "exchange.csv");
+  EXPECT_NE(exchange.find("fluid.q_paddle_m2_per_s"), std::string::npos);
+  EXPECT_EQ(manifest_of(out)["hybrid"]["inlet_absorber"], "two_signal");
 }
 
 // A scene with physics.settle_s: the resume restores the settled state from the checkpoint and takes

@@ -1,6 +1,7 @@
 // The scene loader against the schema: a good scene lands in the config structs with the declared
 // defaults, and each bad scene of the corpus (tests/coupling/bad_scenes) fails with the file, line,
 // key and expectation written in its header.
+#include "coupling/scene/hybrid_cut.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
 
@@ -142,6 +143,23 @@ TEST(SceneLoad, HybridSceneIsTheWholeFlumeCutAtTheInterface) {
   EXPECT_EQ(s.probes[1].name, "G1");
   ASSERT_TRUE(s.controller);
   EXPECT_DOUBLE_EQ(s.controller->depth_m, 0.325);
+}
+
+// The two-signal inlet (hybrid.inlet.absorber two_signal): its sections default to 5 d either side, the
+// inlet gauge sits there, and the inlet's configuration takes the far depth, the scene's gravity and the
+// depth-scaled sample step and kernel length; no drift loop by default.
+TEST(SceneLoad, HybridTwoSignalInletTakesItsSectionsFiveDepthsOutByDefault) {
+  const Scene s = load_scene(kCases + "/semi_infinite_flume/sph_hybrid_two_signal.yaml");
+  ASSERT_EQ(s.hybrid.inlet.absorber, "two_signal");
+  EXPECT_DOUBLE_EQ(s.hybrid.inlet_gauge_distance_m, 5.0 * 0.325);
+  EXPECT_EQ(s.probes[0].name, "inlet_gauge");
+  EXPECT_DOUBLE_EQ(s.probes[0].offset_m, 5.0 * 0.325);
+  const wavemaker::TwoSignalInletConfig c = two_signal_inlet_config(s);
+  EXPECT_DOUBLE_EQ(c.absorber.depth_m, 0.325);
+  EXPECT_DOUBLE_EQ(c.absorber.section_distance_m, 1.625);
+  EXPECT_DOUBLE_EQ(c.absorber.sample_step_s, 0.0275 * std::sqrt(0.325 / s.physics.gravity_m_s2));
+  EXPECT_DOUBLE_EQ(c.absorber.kernel_duration_s, 44.0 * std::sqrt(0.325 / s.physics.gravity_m_s2));
+  EXPECT_EQ(c.drift.method, "none");
 }
 
 // A fill that ends on the interface leaves only a sliver on the cut line behind it (no lattice point

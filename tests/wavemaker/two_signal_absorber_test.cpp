@@ -18,7 +18,8 @@ namespace {
 constexpr double kDepth = 0.325;
 
 // d eta/dt = -dQ/dx: the flux's x-derivative by central differences against the elevation's rate
-// from two tiny steps of a copy, on a state of many modes with the paddle moving.
+// from two tiny steps of a copy, on a state of many modes with the paddle moving, with the far end
+// fixed and moving (the hybrid far field's inlet).
 TEST(TwoSignalAbsorber, TheModalFluxObeysContinuity) {
   LinearFlume f({kDepth, 6.0, 1500, 9.81});
   for (int i = 0; i < f.mode_count(); ++i) {
@@ -27,15 +28,17 @@ TEST(TwoSignalAbsorber, TheModalFluxObeysContinuity) {
     f.psi_modes()[static_cast<std::size_t>(i)] = 1e-3 * decay * std::cos(2.3 * i);
   }
   const double u = 0.02, dt = 1e-7, dx = 1e-5;
-  for (double x : {0.3, 1.0, 2.5}) {
+  for (double v : {0.0, -0.013})
+  for (double x : {0.3, 1.0, 2.5, 5.7}) {
     LinearFlume ahead = f, behind = f;
-    ahead.step(u, dt);
+    ahead.step(u, dt, v);
     const double rate = (ahead.elevation_m(x) - behind.elevation_m(x)) / dt;
-    const double dqdx = (f.flux_m2_per_s(x + dx, u) - f.flux_m2_per_s(x - dx, u)) / (2.0 * dx);
-    EXPECT_NEAR(rate, -dqdx, 1e-4 * std::abs(dqdx)) << "x = " << x;
+    const double dqdx = (f.flux_m2_per_s(x + dx, u, v) - f.flux_m2_per_s(x - dx, u, v)) / (2.0 * dx);
+    EXPECT_NEAR(rate, -dqdx, 1e-4 * std::abs(dqdx)) << "x = " << x << " v = " << v;
   }
-  // At the paddle the flux is the paddle's: u h.
+  // At the paddle the flux is the paddle's, u h; at the far end the end's, -v h.
   EXPECT_NEAR(f.flux_m2_per_s(0.0, u), u * kDepth, 1e-15);
+  EXPECT_NEAR(f.flux_m2_per_s(6.0, u, -0.013), 0.013 * kDepth, 1e-15);
 }
 
 // (The packet experiment sets the sample step to its own T / steps_per_period.)
