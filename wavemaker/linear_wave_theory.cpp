@@ -55,25 +55,6 @@ double wave_number_per_m(double omega, double depth, double gravity) {
   return y / depth;
 }
 
-double stokes_wave_number_per_m(double omega, double depth, double a, double gravity) {
-  if (!(a >= 0.0)) throw std::invalid_argument("wavemaker: amplitude_m must be >= 0");
-  double k = wave_number_per_m(omega, depth, gravity);
-  if (a == 0.0) return k;
-  // Newton on f(k) = g k s (1 + D (k a)^2) - omega^2, the derivative by a central difference (smooth f).
-  const auto f = [&](double kk) {
-    const double s = std::tanh(kk * depth), s2 = s * s;
-    const double d = (9.0 - 10.0 * s2 + 9.0 * s2 * s2) / (8.0 * s2 * s2);
-    return gravity * kk * s * (1.0 + d * kk * kk * a * a) - omega * omega;
-  };
-  for (int it = 0; it < kMaxNewtonIterations; ++it) {
-    const double e = 1e-7 * k;
-    const double dk = f(k) / ((f(k + e) - f(k - e)) / (2.0 * e));
-    k -= dk;
-    if (std::abs(dk) <= 1e-15 * k) break;
-  }
-  return k;
-}
-
 double angular_frequency_rad_per_s(double k, double depth, double gravity) {
   require_positive(k, "wave_number_per_m");
   require_positive(depth, "depth_m");

@@ -21,14 +21,6 @@ double fenton_mckee_wave_number_per_m(double omega_rad_per_s, double depth_m,
 double wave_number_per_m(double omega_rad_per_s, double depth_m,
                          double gravity_m_per_s2 = kStandardGravity_m_per_s2);
 
-// Third-order Stokes amplitude dispersion (Stokes' first definition of the phase speed, no mean current):
-//   omega^2 = g k tanh(kh) [1 + D (k a)^2],  D = (9 - 10 sigma^2 + 9 sigma^4) / (8 sigma^4),  sigma = tanh kh,
-// solved for k by Newton from the linear root; a = 0 gives wave_number_per_m. A wave of amplitude a
-// travels faster than the linear one (c = c0 (1 + (ka)^2 / 2) in deep water; about 2.8 % at kh 1 and
-// ka 0.155). Throws std::invalid_argument for a < 0.
-double stokes_wave_number_per_m(double omega_rad_per_s, double depth_m, double amplitude_m,
-                                double gravity_m_per_s2 = kStandardGravity_m_per_s2);
-
 // Inverse: omega for a given k (exact).
 double angular_frequency_rad_per_s(double wave_number_per_m, double depth_m,
                                    double gravity_m_per_s2 = kStandardGravity_m_per_s2);

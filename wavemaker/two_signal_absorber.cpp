@@ -37,7 +37,6 @@ TwoSignalAbsorber::TwoSignalAbsorber(const TwoSignalAbsorberConfig& c) : config_
   require(c.full_response_kh > 0.0, "full_response_kh", "> 0");
   require(c.taper_ratio > 1.0, "taper_ratio", "> 1");
   require(c.gravity_m_per_s2 > 0.0, "gravity_m_per_s2", "> 0");
-  require(c.phase_speed_factor > 0.0, "phase_speed_factor", "> 0");
   const double h = c.depth_m, g = c.gravity_m_per_s2, dt = c.sample_step_s, xs = c.section_distance_m;
   const std::size_t taps = static_cast<std::size_t>(std::max(1.0, std::round(c.kernel_duration_s / dt)));
   std::size_t n = 2;
@@ -55,15 +54,12 @@ TwoSignalAbsorber::TwoSignalAbsorber(const TwoSignalAbsorberConfig& c) : config_
     const double ramp = std::clamp((kh_zero - kh) / (kh_zero - c.full_response_kh), 0.0, 1.0);
     const double window = 0.5 - 0.5 * std::cos(std::numbers::pi * ramp);
     const double hs = piston_height_to_stroke(kh);
-    // Propagation over x_s (and c in Q/c) at the phase speed factor; the piston's own transfer H/S
-    // stays linear.
-    const double kp = k / c.phase_speed_factor;
     const double half = 0.5 * omega * dt, sinc = std::sin(half) / half;
     const std::complex<double> delay = c.hold == VelocityHold::zero_order
-                                           ? std::polar(1.0, -kp * xs + half)
-                                           : std::polar(1.0 / (sinc * sinc), -kp * xs + 2.0 * half);
+                                           ? std::polar(1.0, -k * xs + half)
+                                           : std::polar(1.0 / (sinc * sinc), -k * xs + 2.0 * half);
     fe[j] = -(omega / (2.0 * hs)) * window * delay;
-    fq[j] = (kp / (2.0 * hs)) * window * delay;
+    fq[j] = (k / (2.0 * hs)) * window * delay;
     if (j == n / 2) {   // the Nyquist bin of a real signal is real
       fe[j] = fe[j].real();
       fq[j] = fq[j].real();

@@ -34,12 +34,6 @@ struct TwoSignalAbsorberConfig {
   double full_response_kh = 4.0;       // the response is whole below this kh ...
   double taper_ratio = 1.5;            // ... and zero above taper_ratio times it (> 1)
   VelocityHold hold = VelocityHold::zero_order;
-  // The propagation delay e^{-i k x_s} and the phase speed in Q/c at this many times linear theory's,
-  // k -> k / phase_speed_factor at every frequency (> 0; default 1). A steep regular wave runs faster
-  // than linear theory (stokes_wave_number_per_m: 3.5 % at kh 1 and a = 0.05 m, h = 0.325 m), and over
-  // x_s the linear delay's phase error is k x_s (factor - 1) (0.18 rad there at x_s = 5 h); one factor for
-  // the whole band keeps the kernels as causal as the linear ones.
-  double phase_speed_factor = 1.0;
   double gravity_m_per_s2 = 9.81;
 };
 

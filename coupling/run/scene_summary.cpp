@@ -251,14 +251,9 @@ std::string format_summary(const scene::Scene& scene, const SceneSummary& s, std
     if (h.inlet.absorber == "two_signal") {
       const wavemaker::TwoSignalInletConfig c = scene::two_signal_inlet_config(scene);
       out += fmt::format("inlet:          two_signal: elevation and flux {:g} m ({:.3g} d) in front of the inlet and behind "
-                         "it in the far field, sampled every {:.3g} s, kernels {:.3g} s long{}, drift {}\n",
+                         "it in the far field, sampled every {:.3g} s, kernels {:.3g} s long, drift {}\n",
                          h.inlet_gauge_distance_m, h.inlet_gauge_distance_m / h.far_depth_m, c.absorber.sample_step_s,
-                         c.absorber.kernel_duration_s,
-                         c.absorber.phase_speed_factor != 1.0
-                             ? fmt::format(", propagating at {:.4g} times the linear phase speed (Stokes, a = {:g} m)",
-                                           c.absorber.phase_speed_factor, h.inlet.two_signal.design_amplitude_m)
-                             : std::string(),
-                         c.drift.method);
+                         c.absorber.kernel_duration_s, c.drift.method);
     } else {
       out += fmt::format("inlet:          filter ({}, gauge {:g} m in front of the inlet), drift {}\n",
                          h.inlet.absorption.filter, h.inlet_gauge_distance_m, h.inlet.drift.method);

@@ -3,7 +3,6 @@
 #include "coupling/scene/scene_error.hpp"
 #include "coupling/scene/section.hpp"
 #include "sph/setup/polygon_geometry.hpp"
-#include "wavemaker/linear_wave_theory.hpp"
 
 #include <fmt/format.h>
 
@@ -124,10 +123,6 @@ void check_two_signal_sections(const Scene& s, const LoadContext& ctx, const YAM
              fmt::format("expected no structure between the interface and the two-signal inlet's near section (x = {:g} "
                          "m): wall '{}' has a point at ({:g}, {:g}) m",
                          xi + xs, w.name, p.x(), p.y()));
-  if (h.inlet.two_signal.design_amplitude_m > 0.0 && !(s.controller && s.controller->generation.signal == "regular"))
-    fail(ctx, hn["inlet"]["two_signal"]["design_amplitude_m"], "hybrid.inlet.two_signal.design_amplitude_m",
-         "a controller generating regular waves (controller.generation.signal regular): the Stokes phase speed is "
-         "taken at its period");
   wavemaker::TwoSignalInletConfig c;
   try {
     c = two_signal_inlet_config(s);
@@ -335,11 +330,6 @@ wavemaker::TwoSignalInletConfig two_signal_inlet_config(const Scene& s) {
       r.kernel_duration_s > 0.0 ? r.kernel_duration_s : wavemaker::two_signal_default_kernel_duration_s(d, g);
   c.absorber.full_response_kh = r.full_response_kh;
   c.absorber.taper_ratio = r.taper_ratio;
-  if (r.design_amplitude_m > 0.0 && s.controller && s.controller->generation.signal == "regular") {
-    const double omega = 2.0 * std::numbers::pi / s.controller->generation.period_s;
-    c.absorber.phase_speed_factor = wavemaker::wave_number_per_m(omega, d, g) /
-                                    wavemaker::stokes_wave_number_per_m(omega, d, r.design_amplitude_m, g);
-  }
   c.drift = r.drift;
   return c;
 }

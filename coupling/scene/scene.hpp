@@ -84,7 +84,6 @@ struct TwoSignalInletRequest {
   double kernel_duration_s = 0.0;
   double full_response_kh = 4.0;
   double taper_ratio = 1.5;
-  double design_amplitude_m = 0.0;
   wavemaker::DriftConfig drift = two_signal_drift_default();
 };
 

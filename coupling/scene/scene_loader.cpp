@@ -144,16 +144,18 @@ Scene assemble(SceneInput in, const LoadContext& ctx, const YAML::Node& root) {
   }
   // After the probe checks (they name the probes as the scene lists them): the near field's probes
   // then begin with the inlet's gauge.
+  if (s.fluid == "hybrid") cut_for_hybrid(s, ctx, root);
   if (in.controller && in.controller_fmu)
     fail_at(ctx, root["controller_fmu"], "controller_fmu",
                      "expected either controller or controller_fmu, not both");
-  s.controller = std::move(in.controller);   // before the cut: the two-signal inlet may take its wave's period
-  if (s.fluid == "hybrid") cut_for_hybrid(s, ctx, root);
   if (in.controller_fmu) {
     s.controller_fmu = std::move(in.controller_fmu);
     check_controller_fmu(*s.controller_fmu, s, ctx, root["controller_fmu"]);
   }
-  if (s.controller) check_controller(*s.controller, s, ctx, root["controller"]);
+  if (in.controller) {
+    s.controller = std::move(in.controller);
+    check_controller(*s.controller, s, ctx, root["controller"]);
+  }
   return s;
 }
 

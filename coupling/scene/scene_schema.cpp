@@ -432,11 +432,6 @@ Section<HybridRequest> hybrid_section() {
                 Bounds::positive(), "the kernels follow the exact absorber up to this kh ...")
           .real("taper_ratio", &TwoSignalInletRequest::taper_ratio, "", two_default.taper_ratio,
                 Bounds::open_closed(1.0, 10.0), "... and are tapered to zero at this many times it")
-          .real("design_amplitude_m", &TwoSignalInletRequest::design_amplitude_m, "m", 0.0, Bounds::non_negative(),
-                "> 0: the kernels' propagation over x_s at the third-order Stokes phase speed of a wave of this "
-                "amplitude at the controller's regular period (a steep wave runs faster than linear theory; "
-                "the linear delay's phase error is k x_s (c/c0 - 1)); needs controller.generation.signal "
-                "regular; 0: linear")
           .section("drift", &TwoSignalInletRequest::drift, drift_section("none"), false);
   auto inlet = Section<HybridInletRequest>(
                    "inlet", "The near field's inlet: a virtual piston at the interface whose absorber passes the far "

@@ -4,7 +4,6 @@
 #include "coupling/scene/hybrid_cut.hpp"
 #include "coupling/scene/scene.hpp"
 #include "coupling/scene/scene_error.hpp"
-#include "wavemaker/linear_wave_theory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -162,13 +160,6 @@ TEST(SceneLoad, HybridTwoSignalInletTakesItsSectionsFiveDepthsOutByDefault) {
   EXPECT_DOUBLE_EQ(c.absorber.sample_step_s, 0.0275 * std::sqrt(0.325 / s.physics.gravity_m_s2));
   EXPECT_DOUBLE_EQ(c.absorber.kernel_duration_s, 44.0 * std::sqrt(0.325 / s.physics.gravity_m_s2));
   EXPECT_EQ(c.drift.method, "none");
-  EXPECT_EQ(c.absorber.phase_speed_factor, 1.0);
-  // A design amplitude: the kernels propagate at the Stokes phase speed of the controller's wave.
-  const Scene steep = load_scene(kCases + "/semi_infinite_flume/sph_hybrid_two_signal.yaml",
-                                 {{"hybrid.inlet.two_signal.design_amplitude_m", "0.05"}});
-  const double omega = 2.0 * std::numbers::pi / 1.3, g = steep.physics.gravity_m_s2;
-  EXPECT_DOUBLE_EQ(two_signal_inlet_config(steep).absorber.phase_speed_factor,
-                   wavemaker::wave_number_per_m(omega, 0.325, g) / wavemaker::stokes_wave_number_per_m(omega, 0.325, 0.05, g));
 }
 
 // A fill that ends on the interface leaves only a sliver on the cut line behind it (no lattice point

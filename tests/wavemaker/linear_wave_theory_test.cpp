@@ -68,32 +68,6 @@ TEST(LinearWaveTheory, ShallowAndDeepLimits) {
   EXPECT_NEAR(stokes_second_harmonic_amplitude_m(100.0, 1.0, 0.1) / (100.0 * 0.01 / 8.0), 1.0, 1e-12);
 }
 
-// Third-order Stokes dispersion against independent limits: a = 0 is the linear root; deep water
-// (kh = 40) gives omega^2 = g k (1 + (ka)^2), the deep-water Stokes phase speed c0 (1 + (ka)^2 / 2) to
-// this order, whose root is found here by bisection; at kh 1 and a = 0.05 m the root of the full
-// relation, by bisection too (D = 2.31 at kh 1), and 3.5 % below the linear k at the same frequency.
-TEST(LinearWaveTheory, StokesDispersionHasTheLinearAndDeepWaterLimits) {
-  const double h = 0.325, omega = 2.0 * std::numbers::pi / 1.3;
-  EXPECT_EQ(stokes_wave_number_per_m(omega, h, 0.0, g), wave_number_per_m(omega, h, g));
-  const double omega_deep = std::sqrt(g * 40.0 / h), a = 0.002;
-  double lo = 0.5 * omega_deep * omega_deep / g, hi = omega_deep * omega_deep / g;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (g * mid * (1.0 + mid * mid * a * a) > omega_deep * omega_deep ? hi : lo) = mid;
-  }
-  EXPECT_NEAR(stokes_wave_number_per_m(omega_deep, h, a, g) / lo, 1.0, 1e-12);
-  const double k_lin = wave_number_per_m(omega, h, g), k = stokes_wave_number_per_m(omega, h, 0.05, g);
-  lo = 0.5 * k_lin, hi = k_lin;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi), s = std::tanh(mid * h), s2 = s * s;
-    const double d = (9.0 - 10.0 * s2 + 9.0 * s2 * s2) / (8.0 * s2 * s2);
-    (g * mid * s * (1.0 + d * mid * mid * 0.05 * 0.05) > omega * omega ? hi : lo) = mid;
-  }
-  EXPECT_NEAR(k / lo, 1.0, 1e-12);
-  EXPECT_NEAR(k_lin / k, 1.035, 0.001);
-  EXPECT_THROW(stokes_wave_number_per_m(omega, h, -0.01, g), std::invalid_argument);
-}
-
 TEST(LinearWaveTheory, BieselAndEvanescentMatchGoldenTable) {
   for (const auto& row : testing::read_golden_table()) {
     const double omega = 2.0 * kPi / row.period_s;

@@ -67,36 +67,28 @@ TEST(TwoSignalAbsorber, TheKernelsSumToTheZeroFrequencyGains) {
 }
 
 // The kernels' frequency response (their discrete-time Fourier sums) against the exact absorber at the
-// wave's frequency, both holds, at linear theory's phase speed and at the third-order Stokes speed of
-// a 0.05 m wave (factor 1.035): within 0.25 % at x_s = 5 h, the truncation's share; the linear kernels
-// miss the faster wave's response by about k x_s (factor - 1) = 18 % there, so the factor is not a no-op.
-TEST(TwoSignalAbsorber, TheKernelsFollowTheExactResponseWithTheirHoldAndDispersion) {
-  const double omega = 2.0 * std::numbers::pi / 1.3, k_lin = wave_number_per_m(omega, kDepth, 9.81);
-  const double hs = piston_height_to_stroke(k_lin * kDepth);
-  for (VelocityHold hold : {VelocityHold::zero_order, VelocityHold::ramp})
-  for (double amplitude : {0.0, 0.05}) {
+// wave's frequency (T = 1.3 s, kh 1.01) with each hold's inverse: within 0.25 % at x_s = 5 h, the
+// truncation's share.
+TEST(TwoSignalAbsorber, TheKernelsFollowTheExactResponseWithTheirHold) {
+  const double omega = 2.0 * std::numbers::pi / 1.3, k = wave_number_per_m(omega, kDepth, 9.81);
+  const double hs = piston_height_to_stroke(k * kDepth);
+  for (VelocityHold hold : {VelocityHold::zero_order, VelocityHold::ramp}) {
     TwoSignalAbsorberConfig c = config(5.0, 0.005);
     c.hold = hold;
-    const double kp = stokes_wave_number_per_m(omega, kDepth, amplitude, 9.81), dt = c.sample_step_s;
-    c.phase_speed_factor = k_lin / kp;
     const TwoSignalAbsorber a(c);
-    const double half = 0.5 * omega * dt, sinc = std::sin(half) / half;
+    const double dt = c.sample_step_s, half = 0.5 * omega * dt, sinc = std::sin(half) / half;
     const std::complex<double> delay = hold == VelocityHold::zero_order
-                                           ? std::polar(1.0, -kp * c.section_distance_m + half)
-                                           : std::polar(1.0 / (sinc * sinc), -kp * c.section_distance_m + 2.0 * half);
+                                           ? std::polar(1.0, -k * c.section_distance_m + half)
+                                           : std::polar(1.0 / (sinc * sinc), -k * c.section_distance_m + 2.0 * half);
     std::complex<double> re{}, rq{};
     for (std::size_t m = 0; m < a.elevation_kernel().size(); ++m) {
       const auto e = std::polar(1.0, -omega * static_cast<double>(m) * dt);
       re += a.elevation_kernel()[m] * e;
       rq += a.flux_kernel()[m] * e;
     }
-    const std::complex<double> ie = -(omega / (2.0 * hs)) * delay, iq = (kp / (2.0 * hs)) * delay;
-    EXPECT_LT(std::abs(re - ie) / std::abs(ie), 0.0025) << "amplitude " << amplitude;
-    EXPECT_LT(std::abs(rq - iq) / std::abs(iq), 0.0025) << "amplitude " << amplitude;
-    if (amplitude > 0.0) {   // the linear kernels' exact response at the same frequency and hold
-      const std::complex<double> linear = ie * std::polar(1.0, (kp - k_lin) * c.section_distance_m);
-      EXPECT_GT(std::abs(re - linear) / std::abs(linear), 0.1);
-    }
+    const std::complex<double> ie = -(omega / (2.0 * hs)) * delay, iq = (k / (2.0 * hs)) * delay;
+    EXPECT_LT(std::abs(re - ie) / std::abs(ie), 0.0025);
+    EXPECT_LT(std::abs(rq - iq) / std::abs(iq), 0.0025);
   }
 }
 
