@@ -284,7 +284,8 @@ TEST(HybridInterface, AWallsReflectionCrossesBackThroughTheTwoSignalInletAsInThe
 // and the far field's differences from the whole flume, rms against the whole flume's rms at the
 // interface. Linear theory: each component crosses with its |R(kh)| (2.2-2.9 % in this band), so the
 // rms differences are about 2.5 %; tolerance 3.5 % (the 3 % amplitude criterion is per
-// component, met above; the rms mixes the amplitude and phase errors of all of them).
+// component, met above; the rms mixes the amplitude and phase errors of all of them). The two-signal
+// inlet at x_s = 5 d (0.04-0.31 % per component above): tolerance 0.5 %.
 TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
   const double peak_period_s = 2.0;  // communication step T_p / 1000 (modal_flume's max_step)
   const double xi = 3.0, x_far = 1.5, x_near = xi + 2.0, start_s = 20.0, end_s = 70.0;
@@ -302,39 +303,44 @@ TEST(HybridInterface, AJonswapSeaCrossesWithTheAbsorbersReflection) {
     return std::make_unique<ControllerComponent>(c);
   };
   const Wave w{0.6, peak_period_s, 2.0 * std::numbers::pi / peak_period_s, 1.0};  // only its period is used
-  Master whole(MasterOptions{.stop = to_time_point(end_s)});
-  whole.add_component("controller", jonswap_paddle());
-  whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
-  connect_whole(whole);
-  InterfaceComponentConfig ic;
-  ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth,
-                  .valid_until_s = end_s + 1.0, .gravity_m_per_s2 = g};
-  ic.probes = {{"far", x_far}};
-  ic.inlet = inlet_controller();
-  Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
-  hybrid.add_component("controller", jonswap_paddle());
-  hybrid.add_component("interface", std::make_unique<InterfaceComponent>(ic));
-  hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w));
-  connect_hybrid(hybrid);
-  double sum_ref = 0.0, sum_near = 0.0, sum_far = 0.0, sum_incident = 0.0;
-  whole.initialise();
-  hybrid.initialise();
-  while (whole.step()) {
-    ASSERT_TRUE(hybrid.step());
-    if (to_seconds(whole.time()) <= start_s) continue;
-    const double ref = whole.value("fluid.eta_interface_m");
-    sum_ref += ref * ref;
-    sum_near += std::pow(hybrid.value("fluid.eta_near_m") - whole.value("fluid.eta_near_m"), 2);
-    sum_far += std::pow(hybrid.value("interface.eta_far_m") - whole.value("fluid.eta_far_m"), 2);
-    sum_incident += std::pow(hybrid.value("interface.eta_incident_m") - ref, 2);
+  for (bool two_signal : {false, true}) {
+    const double x_s = two_signal ? 5.0 * depth_m : 0.0;
+    Master whole(MasterOptions{.stop = to_time_point(end_s)});
+    whole.add_component("controller", jonswap_paddle());
+    whole.add_component("fluid", modal_flume(length_m, {{"far", x_far}, {"near", x_near}, {"interface", xi}}, w));
+    connect_whole(whole);
+    InterfaceComponentConfig ic;
+    ic.far_field = {.depth_m = depth_m, .interface_x_m = xi, .modes_per_depth = modes_per_depth,
+                    .valid_until_s = end_s + 1.0, .inlet_gauge_distance_m = x_s, .gravity_m_per_s2 = g};
+    ic.probes = {{"far", x_far}};
+    ic.inlet = inlet_controller();
+    if (two_signal) ic.two_signal = two_signal_inlet();
+    Master hybrid(MasterOptions{.stop = to_time_point(end_s)});
+    hybrid.add_component("controller", jonswap_paddle());
+    hybrid.add_component("interface", std::make_unique<InterfaceComponent>(ic));
+    hybrid.add_component("fluid", modal_flume(length_m - xi, {{"near", x_near - xi}}, w, x_s));
+    connect_hybrid(hybrid, two_signal);
+    double sum_ref = 0.0, sum_near = 0.0, sum_far = 0.0, sum_incident = 0.0;
+    whole.initialise();
+    hybrid.initialise();
+    while (whole.step()) {
+      ASSERT_TRUE(hybrid.step());
+      if (to_seconds(whole.time()) <= start_s) continue;
+      const double ref = whole.value("fluid.eta_interface_m");
+      sum_ref += ref * ref;
+      sum_near += std::pow(hybrid.value("fluid.eta_near_m") - whole.value("fluid.eta_near_m"), 2);
+      sum_far += std::pow(hybrid.value("interface.eta_far_m") - whole.value("fluid.eta_far_m"), 2);
+      sum_incident += std::pow(hybrid.value("interface.eta_incident_m") - ref, 2);
+    }
+    const double near = std::sqrt(sum_near / sum_ref), far = std::sqrt(sum_far / sum_ref);
+    const double incident = std::sqrt(sum_incident / sum_ref);
+    std::printf("JONSWAP T_p %.1f s, %s inlet: rms near-field error %.4f, sent back %.4f, incident error %.4f (of the "
+                "rms at x_i)\n",
+                peak_period_s, two_signal ? "two-signal" : "filter", near, far, incident);
+    EXPECT_LT(near, two_signal ? 0.005 : 0.035);
+    EXPECT_LT(far, two_signal ? 0.005 : 0.035);
+    EXPECT_LT(incident, 0.01);
   }
-  const double near = std::sqrt(sum_near / sum_ref), far = std::sqrt(sum_far / sum_ref);
-  const double incident = std::sqrt(sum_incident / sum_ref);
-  std::printf("JONSWAP T_p %.1f s: rms near-field error %.4f, sent back %.4f, incident error %.4f (of the rms at x_i)\n",
-              peak_period_s, near, far, incident);
-  EXPECT_LT(near, 0.035);
-  EXPECT_LT(far, 0.035);
-  EXPECT_LT(incident, 0.01);
 }
 
 std::unique_ptr<Master> short_hybrid(double stop_s, double valid_until_s, bool two_signal = false) {
