@@ -37,6 +37,28 @@ std::optional<double> bed_at(const std::vector<sph::FillRegion>& fills, double x
   return low;
 }
 
+// Where the bed between from and to, sampled about every d0 (at most 4000 samples), leaves bed0 by
+// more than d0/2 or the water ends: the x and the bed there (no bed: no water), or nothing.
+struct BedBreak {
+  double x_m;
+  std::optional<double> bed_m;
+};
+std::optional<BedBreak> bed_break(const std::vector<sph::FillRegion>& fills, double from, double to, double bed0, double d0) {
+  const int samples = static_cast<int>(std::min(4000.0, std::ceil((to - from) / d0)));
+  for (int k = 0; k <= samples; ++k) {
+    const double x = from + (to - from) * k / std::max(samples, 1);
+    const auto bed = bed_at(fills, x);
+    if (!bed || std::abs(*bed - bed0) > 0.5 * d0) return BedBreak{x, bed};
+  }
+  return std::nullopt;
+}
+
+// A fill vertex or wall point strictly between from and to, under the still water and more than d0/2
+// off the bed: a bar, step or structure there.
+bool off_bed_between(const sph::Vec2& p, double from, double to, double still_water_m, double bed0, double d0) {
+  return p.x() > from && p.x() < to && p.y() < still_water_m && std::abs(p.y() - bed0) > 0.5 * d0;
+}
+
 // Sutherland-Hodgman against the half plane x >= cut.
 std::vector<sph::Vec2> clip_polygon(const std::vector<sph::Vec2>& poly, double cut) {
   std::vector<sph::Vec2> out;
@@ -86,7 +108,6 @@ bool probe_in_front(const ProbeRequest& p, double interface_x) {
   return false;
 }
 
-
 // The two-signal inlet's sections (wavemaker/two_signal_inlet.hpp): the far one x_s behind the
 // interface keeps 2 d of far field before the paddle (whose evanescent modes the separation would
 // read), the near one x_s in front of it lies in the domain over the same flat bed (the separation is
@@ -105,20 +126,16 @@ void check_two_signal_sections(const Scene& s, const LoadContext& ctx, const YAM
     fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
          fmt::format("expected the two-signal inlet's near section (x = {:g} m) inside the domain (to x = {:g} m)", xi + xs,
                      s.geometry.domain.x_max_m));
-  const int samples = static_cast<int>(std::min(4000.0, std::ceil(xs / d0)));
-  for (int k = 0; k <= samples; ++k) {
-    const double x = xi + xs * k / std::max(samples, 1);
-    const auto bed = bed_at(s.geometry.fills, x);
-    if (!bed || std::abs(*bed - bed0) > 0.5 * d0)
-      fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
-           fmt::format("expected the flat bed (z = {:g} m) under the two-signal inlet's near section, from the interface "
-                       "to x = {:g} m: {} at x = {:g} m; move the interface away from the structure or shorten the section "
-                       "distance",
-                       bed0, xi + xs, bed ? fmt::format("the bed is at z = {:g} m", *bed) : std::string("no water"), x));
-  }
+  if (const auto b = bed_break(s.geometry.fills, xi, xi + xs, bed0, d0))
+    fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
+         fmt::format("expected the flat bed (z = {:g} m) under the two-signal inlet's near section, from the interface "
+                     "to x = {:g} m: {} at x = {:g} m; move the interface away from the structure or shorten the section "
+                     "distance",
+                     bed0, xi + xs, b->bed_m ? fmt::format("the bed is at z = {:g} m", *b->bed_m) : std::string("no water"),
+                     b->x_m));
   for (const auto& w : s.geometry.walls)
     for (const auto& p : w.points)
-      if (p.x() > xi && p.x() < xi + xs && p.y() < s.still_water_level_m && std::abs(p.y() - bed0) > 0.5 * d0)
+      if (off_bed_between(p, xi, xi + xs, s.still_water_level_m, bed0, d0))
         fail(ctx, hn["inlet_gauge_distance_m"], "hybrid.inlet_gauge_distance_m",
              fmt::format("expected no structure between the interface and the two-signal inlet's near section (x = {:g} "
                          "m): wall '{}' has a point at ({:g}, {:g}) m",
@@ -158,22 +175,15 @@ void cut_for_hybrid(Scene& s, const LoadContext& ctx, const YAML::Node& root) {
   // The far field is a flat-bed flume: the bed must not move by more than d0/2 between paddle and interface.
   const auto bed0 = bed_at(s.geometry.fills, xp + 0.5 * d0);
   if (!bed0) fail(ctx, root["geometry"]["fills"], "geometry.fills", "the hybrid fluid needs water in front of the paddle");
-  const int samples = static_cast<int>(std::min<long>(n, 4000));
-  for (int k = 0; k <= samples; ++k) {
-    const double x = xp + 0.5 * d0 + (h.interface_x_m - 0.5 * d0) * k / std::max(samples, 1);
-    const auto bed = bed_at(s.geometry.fills, x);
-    if (!bed || std::abs(*bed - *bed0) > 0.5 * d0)
-      fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
-           bed ? fmt::format("expected the interface over the flat bed in front of the paddle (the far field is a "
-                             "flat-bed flume): the bed is at z = {:g} m at x = {:g} m, at z = {:g} m at the paddle",
-                             *bed, x, *bed0)
-               : fmt::format("expected the interface inside the water: no fill at x = {:g} m", x));
-  }
+  if (const auto b = bed_break(s.geometry.fills, xp + 0.5 * d0, xi, *bed0, d0))
+    fail(ctx, hn["interface_x_m"], "hybrid.interface_x_m",
+         b->bed_m ? fmt::format("expected the interface over the flat bed in front of the paddle (the far field is a "
+                                "flat-bed flume): the bed is at z = {:g} m at x = {:g} m, at z = {:g} m at the paddle",
+                                *b->bed_m, b->x_m, *bed0)
+                  : fmt::format("expected the interface inside the water: no fill at x = {:g} m", b->x_m));
   // Every fill vertex and wall point in front of the interface lies on that bed or above the water: a
   // bar or step narrower than the samples, or a structure drawn as a wall, would be lost to the far field.
-  const auto off_bed = [&](const sph::Vec2& p) {
-    return p.x() > xp && p.x() < xi && p.y() < s.still_water_level_m && std::abs(p.y() - *bed0) > 0.5 * d0;
-  };
+  const auto off_bed = [&](const sph::Vec2& p) { return off_bed_between(p, xp, xi, s.still_water_level_m, *bed0, d0); };
   for (std::size_t i = 0; i < s.geometry.fills.size(); ++i)
     for (const auto& p : s.geometry.fills[i].polygon)
       if (off_bed(p))

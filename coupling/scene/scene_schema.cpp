@@ -437,9 +437,9 @@ Section<HybridRequest> hybrid_section() {
                    "inlet", "The near field's inlet: a virtual piston at the interface whose absorber passes the far "
                             "field's wave on and absorbs what the near field sends back (docs/theory.md section 7).")
                    .selector("absorber", &HybridInletRequest::absorber, {"filter", "two_signal"}, "filter",
-                             "filter: the absorption filter on the elevation at the inlet's gauge (2.2-3.0 % "
+                             "filter: the absorption filter on the elevation at the inlet's gauge (2.1-3.0 % "
                              "re-reflection over kh 0.3-2 at order 4); two_signal: elevation and flux on both sides "
-                             "(0.04-0.3 % at 5 d)")
+                             "(0.02-0.31 % at 5 d, in the modal flume)")
                    .section("absorption", &HybridInletRequest::absorption, absorption_section(HybridInletRequest{}.absorption),
                             false, {"filter"})
                    .section("drift", &HybridInletRequest::drift, drift_section(), false, {"filter"})
