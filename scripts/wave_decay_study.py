@@ -131,8 +131,8 @@ def whole_period_window(t0, t1, period_s):
     return n, t0, t0 + n * period_s
 
 
-def run_variant(flume, name, runs_dir, threads, time_limit_s):
-    """Run (or resume) one variant unless its manifest says completed or failed; returns the status."""
+def run_variant(flume, name, runs_dir, threads, time_limit_s, scene_dir=SCENE_DIR):
+    """Run (or resume) scene_dir/NAME.yaml unless its manifest says completed or failed; returns the status."""
     out = os.path.join(runs_dir, name)
     manifest_path = os.path.join(out, "manifest.json")
     status = None
@@ -140,7 +140,7 @@ def run_variant(flume, name, runs_dir, threads, time_limit_s):
         status = json.load(open(manifest_path)).get("status")
         if status in ("completed", "failed"):
             return status
-    scene = os.path.join(SCENE_DIR, name + ".yaml")
+    scene = os.path.join(scene_dir, name + ".yaml")
     # "running" is what a run killed without a checkpoint signal leaves; its periodic checkpoint resumes it.
     resumable = status in ("interrupted", "stopped") or (
         status == "running" and os.path.exists(os.path.join(out, "checkpoint.bin")))
@@ -149,7 +149,7 @@ def run_variant(flume, name, runs_dir, threads, time_limit_s):
     else:
         cmd = [flume, "run", scene, "--out", out, "--threads", str(threads), "--overwrite"]
     cmd = ["nice", "-n", "5"] + cmd
-    print(f"[wave_decay] {' '.join(cmd)}", file=sys.stderr, flush=True)
+    print(f"[{os.path.basename(scene_dir)}] {' '.join(cmd)}", file=sys.stderr, flush=True)
     with open(out + ".log", "a") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
         try:
@@ -254,7 +254,7 @@ def vorticity_run(flume, name, runs_dir, threads):
     scene = os.path.join(SCENE_DIR, name + ".yaml")
     cmd = ["nice", "-n", "5", flume, "run", scene, "--out", out, "--threads", str(threads), "--overwrite",
            "--set", f"end_time_s={VORTICITY_END_S}", "--set", "output.snapshot_interval_s=1.0"]
-    print(f"[wave_decay] {' '.join(cmd)}", file=sys.stderr, flush=True)
+    print(f"[{os.path.basename(scene_dir)}] {' '.join(cmd)}", file=sys.stderr, flush=True)
     with open(out + ".log", "a") as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)
     return out
