@@ -22,13 +22,17 @@ Usage:
   /usr/bin/python3 scripts/hybrid_inlet_study.py [--flume build/flume] [--runs-dir runs/hybrid_inlet]
       [--scenes whole,hybrid,...] [--no-run] [--threads 2]
       [--png docs/img/hybrid_inlet_near_field.png] [--json docs/hybrid_inlet_results.json]
-Prints a markdown table of the results.
+  /usr/bin/python3 scripts/hybrid_inlet_study.py --self-check [--flume build/flume]
+Prints a markdown table of the results. --self-check analyses synthetic records of the whole and the
+hybrid scene (a wave of known amplitude profile, wavenumber and second harmonic) and exits non-zero
+unless the analysis gives them back.
 """
 import argparse
 import json
 import math
 import os
 import sys
+import tempfile
 
 import matplotlib
 matplotlib.use("Agg")
@@ -179,6 +183,65 @@ def plot(results, png):
     fig.savefig(png, dpi=100)
 
 
+def write_synthetic_run(run_dir, scene_path, flume, a1_of_s, k_m, a2_m, a_b_m, a_i_m):
+    """A run folder whose records hold the wave eta = a1(s) cos(k s' - w t) + a2 cos(2 (k s' - w t)) at
+    every SPH gauge (s' = x - x_i, the distance behind the generator), a paddle motion whose Biesel wave
+    is a_b_m and, for a hybrid, an incident wave at the interface of a_i_m."""
+    s = resolved_scene(scene_path, flume)
+    theory = linear_theory(PERIOD_S, DEPTH_M, HEIGHT_M, flume)
+    omega = 2 * math.pi / PERIOD_S
+    xi = s["hybrid"]["interface_x_m"] if s.get("fluid") == "hybrid" else 0.0
+    t = np.arange(0.0, s["end_time_s"] + 1e-9, 0.01)
+    os.makedirs(run_dir, exist_ok=True)
+    cols = {"t_s": t}
+    for p in s["probes"]:
+        if p["kind"] == "surface_elevation":
+            d = p["x_m"] - xi
+            theta = k_m * d - omega * t
+            cols[p["name"] + "_m"] = a1_of_s(d) * np.cos(theta) + a2_m * np.cos(2 * theta)
+    def write(name, columns):
+        names = list(columns)
+        with open(os.path.join(run_dir, name), "w") as f:
+            f.write(",".join(names) + "\n")
+            for row in zip(*(columns[n] for n in names)):
+                f.write(",".join(repr(float(v)) for v in row) + "\n")
+    write("probes.csv", cols)
+    write("exchange.csv", {"t_s": t, "controller.paddle_x_m": a_b_m / theory["c0_piston_H_over_S"] * np.sin(omega * t)})
+    write("diagnostics.csv", {"t_s": t, "interface_eta_incident_m": a_i_m * np.cos(omega * t)})
+    with open(os.path.join(run_dir, "manifest.json"), "w") as f:
+        json.dump({"status": "completed"}, f)
+
+
+def self_check(flume):
+    """The analysis on synthetic records: amplitudes to 1e-3, the local wavenumber to 1e-3 1/m."""
+    failures = []
+    profile = lambda d: 0.05 * (1.0 + 0.03 * math.sin(3.3 * d))   # a slow modulation along the flume
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, a_i in (("whole", None), ("hybrid", 0.049)):
+            run_dir = os.path.join(tmp, name)
+            scene = os.path.join(SCENE_DIR, name + ".yaml")
+            write_synthetic_run(run_dir, scene, flume, profile, 3.2, 0.01, 0.05, a_i or 0.0)
+            r = analyse(name, name, run_dir, scene, flume)
+            reference = a_i or 0.05
+            if abs(r["reference_amplitude_m"] - reference) > 1e-6:
+                failures.append(f"{name}: reference amplitude {r['reference_amplitude_m']} against {reference}")
+            for g in r["gauges"]:
+                # over a window of whole periods the fit of the modulated wave is exact at the gauge
+                if abs(g["a1_over_reference"] - profile(g["distance_m"]) / reference) > 1e-3:
+                    failures.append(f"{name} {g['name']}: a1/ref {g['a1_over_reference']:.5f} against "
+                                    f"{profile(g['distance_m']) / reference:.5f}")
+                if abs(g["a2_over_a1"] - 0.01 / profile(g["distance_m"])) > 1e-3:
+                    failures.append(f"{name} {g['name']}: a2/a1 {g['a2_over_a1']:.5f}")
+                if "local_k_per_m" in g and abs(g["local_k_per_m"] - 3.2) > 1e-3:
+                    failures.append(f"{name} {g['name']}: local k {g['local_k_per_m']:.5f} against 3.2")
+            if len(r["gauges"]) < 11:
+                failures.append(f"{name}: {len(r['gauges'])} gauges analysed, 11 expected")
+    for f in failures:
+        print("FAIL", f)
+    print("hybrid_inlet_study self-check:", "failed" if failures else "passed")
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--flume", default=os.path.join(REPO, "build", "flume"))
@@ -188,7 +251,10 @@ def main():
     ap.add_argument("--no-run", action="store_true", help="only analyse the runs that exist")
     ap.add_argument("--png", default=os.path.join(REPO, "docs", "img", "hybrid_inlet_near_field.png"))
     ap.add_argument("--json", default=os.path.join(REPO, "docs", "hybrid_inlet_results.json"))
+    ap.add_argument("--self-check", action="store_true", help="check the analysis on synthetic records")
     args = ap.parse_args()
+    if args.self_check:
+        raise SystemExit(self_check(args.flume))
     labels = dict(SCENES)
     names = [n for n in args.scenes.split(",") if n]
     unknown = [n for n in names if n not in labels]

@@ -39,6 +39,13 @@ add_test(NAME TwoSignalInletStudy.ContinuityEnergyAndLinearity
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/two_signal_inlet_study.py --self-check)
 set_tests_properties(TwoSignalInletStudy.ContinuityEnergyAndLinearity PROPERTIES TIMEOUT 120)
 
+# The hybrid inlet study's analysis (cases/hybrid_inlet) on synthetic records of its whole and hybrid scenes:
+# a wave of known amplitude profile, wavenumber and second harmonic comes back to 1e-3.
+add_test(NAME HybridInletStudy.AnalysisRecoversASyntheticWave
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/hybrid_inlet_study.py --self-check
+                 --flume $<TARGET_FILE:flume>)
+set_tests_properties(HybridInletStudy.AnalysisRecoversASyntheticWave PROPERTIES TIMEOUT 120)
+
 # libFuzzer targets for the scene and model-description parsers (clang only; docs/robustness.md).
 option(COFLUME_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(COFLUME_FUZZ)
