@@ -50,6 +50,25 @@ struct PacketFlume {
   }
 };
 
+// A truncated modal flume's top mode resonates with the loop's hold when its frequency lies near the
+// step's Nyquist frequency pi/h. Measured with the order-4 fit, kh 0.3 at T/100 (pi/h = 81 rad/s): the
+// packet comes back with 0.039 (0.042 predicted) for a top mode at 0.86-0.88 or 1.11-1.17 pi/h, with
+// 0.056 and 0.062 at 0.93 and 1.09, and diverges at 0.96-1.07; at 400 modes per depth (1.42) it is
+// 0.039 again. So a mode count whose top mode would lie within this factor of pi/h is raised until it
+// lies this factor above.
+constexpr double kTopModeNyquistClearance = 1.15;
+
+int packet_mode_count(double modes_per_depth, double d, double g, double length_m, double step_s) {
+  int modes = static_cast<int>(std::ceil(modes_per_depth / d * length_m / std::numbers::pi));
+  const double nyquist = std::numbers::pi / step_s;
+  const double top = angular_frequency_rad_per_s(modes * std::numbers::pi / length_m, d, g);
+  if (top > nyquist / kTopModeNyquistClearance && top < nyquist * kTopModeNyquistClearance) {
+    const double kappa = wave_number_per_m(kTopModeNyquistClearance * nyquist, d, g);
+    modes = static_cast<int>(std::ceil(kappa * length_m / std::numbers::pi));
+  }
+  return modes;
+}
+
 PacketFlume packet_flume(double d, double g, double gauge_distance_m, const PacketExperimentConfig& ex) {
   if (!(ex.kh > 0.0)) throw std::invalid_argument("wavemaker: packet kh must be > 0");
   if (!(ex.steps_per_period >= 4.0)) throw std::invalid_argument("wavemaker: packet steps_per_period must be >= 4");
@@ -60,7 +79,8 @@ PacketFlume packet_flume(double d, double g, double gauge_distance_m, const Pack
   const double half = kPacketHalfWidthSigmas * sigma;
   const double length = 2.0 * half + 2.0 * margin + sigma;
   const double x0 = margin + half + 0.5 * sigma;
-  const int modes = static_cast<int>(std::ceil(ex.modes_per_depth / d * length / std::numbers::pi));
+  const double period = 2.0 * std::numbers::pi / omega0;
+  const int modes = packet_mode_count(ex.modes_per_depth, d, g, length, period / ex.steps_per_period);
   PacketFlume p{LinearFlume({d, length, modes, g}), k0, omega0, 2.0 * std::numbers::pi / omega0, sigma, margin, half,
                 x0, 0.0};
   const double pref = (2.0 / length) * ex.amplitude_m * std::sqrt(2.0 * std::numbers::pi) * sigma * 0.5;

@@ -27,7 +27,10 @@ struct PacketExperimentConfig {
   double packet_sigma_wavelengths = 2.0;   // envelope standard deviation / L
   // kappa_max d of the flume. The near field at a gauge on the paddle converges slowly with it: a
   // design with a high gain at high frequency (the order-4 fit with a folded drift loop) diverges at
-  // 100 whatever the step and is stable, within 0.005 of the formula, from 150 on.
+  // 100 whatever the step and is stable, within 0.005 of the formula, from 150 on. Where the top
+  // mode's frequency would lie within 15 % of the step's Nyquist frequency pi/h (as at kh 0.3, T/100
+  // with 200), more modes are taken, so that it lies 15 % above: there the truncated flume resonates
+  // with the hold (result's mode_count says how many were used).
   double modes_per_depth = 200.0;
   double amplitude_m = 0.01;               // carrier amplitude (linear: any)
 };

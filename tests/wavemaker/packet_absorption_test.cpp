@@ -3,10 +3,12 @@
 // for kh 0.3 to 2, for the shallow-water gain and the rational fits of order 1 and 4 (gauge at the
 // paddle).
 #include "wavemaker/absorption_experiment.hpp"
+#include "wavemaker/linear_wave_theory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace coflume::wavemaker {
 namespace {
@@ -119,6 +121,34 @@ TEST(PacketAbsorption, AFoldedOrderFourLoopIsStableOnceTheSurrogateResolvesTheNe
     EXPECT_FALSE(resolved.diverged) << modes << " modes per depth";
     EXPECT_NEAR(resolved.measured, resolved.predicted, 0.005) << modes << " modes per depth";
   }
+}
+
+
+// A truncated surrogate whose top mode sits near the step's Nyquist frequency pi/h resonates with the
+// hold: the order-4 fit's kh 0.3 packet at T/100 (pi/h = 81 rad/s) diverged with 200-250 modes per
+// depth (top mode at 0.96-1.07 pi/h) and came back with the formula's |R| at 150-180 and 270-400. The
+// experiment now raises such a mode count until the top mode lies 15 % above pi/h.
+TEST(PacketAbsorption, TheSurrogatesTopModeIsKeptAwayFromTheStepsNyquistFrequency) {
+  PistonControllerConfig c;
+  c.depth_m = 0.325;
+  c.absorption.rational_fit_order = 4;
+  c.drift.method = "none";
+  PacketExperimentConfig e;
+  e.kh = 0.3;
+  e.steps_per_period = 100.0;
+  for (const double modes : {200.0, 220.0, 250.0}) {
+    e.modes_per_depth = modes;
+    const auto r = run_packet_absorption(c, e);
+    const double top = angular_frequency_rad_per_s(r.mode_count * std::numbers::pi / r.flume_length_m, c.depth_m);
+    EXPECT_GE(top, 1.15 * std::numbers::pi / r.step_s * (1.0 - 1e-9)) << modes << " modes per depth";
+    EXPECT_GT(r.mode_count, std::ceil(modes / c.depth_m * r.flume_length_m / std::numbers::pi)) << modes;
+    EXPECT_FALSE(r.diverged) << modes << " modes per depth";
+    EXPECT_NEAR(r.measured, r.predicted, 0.005) << modes << " modes per depth";
+  }
+  e.modes_per_depth = 400.0;   // top mode at 1.42 pi/h: kept as asked
+  const auto r = run_packet_absorption(c, e);
+  EXPECT_EQ(r.mode_count, static_cast<int>(std::ceil(400.0 / c.depth_m * r.flume_length_m / std::numbers::pi)));
+  EXPECT_NEAR(r.measured, r.predicted, 0.005);
 }
 
 }  // namespace
