@@ -41,8 +41,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from flume_series import linear_theory, read_csv, resolved_scene  # noqa: E402
-from wave_decay_study import (DEPTH_M, FRONT_MARGIN_PERIODS, HEIGHT_M, PERIOD_S, RAMP_S,  # noqa: E402
-                              harmonic_fit, run_variant, whole_period_window)
+from wave_decay_study import (DEPTH_M, HEIGHT_M, PERIOD_S, generated_amplitude_m,  # noqa: E402
+                              harmonic_coefficients, harmonic_fit, incident_window, run_variant)
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE_DIR = os.path.join(REPO, "cases", "hybrid_inlet")
@@ -52,19 +52,6 @@ SCENES = [
     ("hybrid_two_signal", "hybrid, two-signal inlet at 2.3 m"),
     ("whole_second_order", "SPH from the paddle, Madsen's second-order generation"),
 ]
-
-
-def first_harmonic(t, y, omega):
-    """Complex amplitude Z of y = Re[Z e^{-i w t}] + ... (phase grows as k x for a right-going wave)."""
-    A = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t),
-                         np.cos(2 * omega * t), np.sin(2 * omega * t)])
-    c, *_ = np.linalg.lstsq(A, y, rcond=None)
-    return complex(c[1], c[2])
-
-
-def window(t_first, t_last, x_from_paddle_m, flume_length_m, cg):
-    return whole_period_window(RAMP_S + x_from_paddle_m / cg + FRONT_MARGIN_PERIODS * PERIOD_S,
-                               min(t_last, (2 * flume_length_m - x_from_paddle_m) / cg), PERIOD_S)
 
 
 def analyse(name, label, run_dir, scene_path, flume, periods_by_distance=None):
@@ -79,14 +66,11 @@ def analyse(name, label, run_dir, scene_path, flume, periods_by_distance=None):
     exchange = read_csv(os.path.join(run_dir, "exchange.csv"))
     t = probes["t_s"]
 
-    tx, xp = exchange["t_s"], exchange["controller.paddle_x_m"]
-    n, a, b = whole_period_window(RAMP_S, float(tx[-1]), PERIOD_S)
-    sel = (tx >= a) & (tx <= b)
-    a_b = theory["c0_piston_H_over_S"] * harmonic_fit(tx[sel], xp[sel], omega)[0]
+    a_b = generated_amplitude_m(exchange, theory, omega)
     reference, a_i = a_b, None
     if xi is not None:
         d = read_csv(os.path.join(run_dir, "diagnostics.csv"))
-        n, a, b = window(0.0, float(d["t_s"][-1]), xi, length, cg)
+        n, a, b = incident_window(float(d["t_s"][-1]), xi, length, cg)
         sel = (d["t_s"] >= a) & (d["t_s"] <= b)
         a_i = harmonic_fit(d["t_s"][sel], d["interface_eta_incident_m"][sel], omega)[0]
         reference = a_i
@@ -96,7 +80,7 @@ def analyse(name, label, run_dir, scene_path, flume, periods_by_distance=None):
         if p["kind"] != "surface_elevation" or (xi is not None and p["x_m"] < xi):
             continue
         x = p["x_m"]
-        n, w0, w1 = window(0.0, float(t[-1]), x, length, cg)
+        n, w0, w1 = incident_window(float(t[-1]), x, length, cg)
         cap = (periods_by_distance or {}).get(round(x - (xi or 0.0), 3))
         if cap is not None and n > cap:   # the same age of wave as the whole flume's window there
             n, w1 = cap, w0 + cap * PERIOD_S
@@ -108,9 +92,11 @@ def analyse(name, label, run_dir, scene_path, flume, periods_by_distance=None):
                        "a1_m": a1, "a1_over_reference": a1 / reference, "a2_over_a1": a2 / a1})
     # Phases of all gauges over the farthest gauge's window: the local wavenumber between neighbours.
     far = max(gauges, key=lambda g: g["x_m"])
-    n, w0, w1 = window(0.0, float(t[-1]), far["x_m"], length, cg)
+    n, w0, w1 = incident_window(float(t[-1]), far["x_m"], length, cg)
     sel = (t >= w0) & (t <= w1)
-    phases = np.unwrap([np.angle(first_harmonic(t[sel], probes[g["name"] + "_m"][sel], omega)) for g in gauges])
+    # y = ... + a cos wt + b sin wt: the phase of a + i b grows as k x for a right-going wave
+    phases = np.unwrap([math.atan2(c[2], c[1]) for c in
+                        (harmonic_coefficients(t[sel], probes[g["name"] + "_m"][sel], omega) for g in gauges)])
     for g0, g1, p0, p1 in zip(gauges, gauges[1:], phases, phases[1:]):
         g1["local_k_per_m"] = (p1 - p0) / (g1["x_m"] - g0["x_m"])
     mean_k = float(np.polyfit([g["x_m"] for g in gauges], phases, 1)[0])
@@ -162,9 +148,9 @@ def plot(results, png):
         s = [g["distance_m"] for g in r["gauges"]]
         axes[0].plot(s, [g["a1_over_reference"] for g in r["gauges"]], st, label=r["label"])
         axes[1].plot(s, [g["a2_over_a1"] for g in r["gauges"]], st, label=r["label"])
-        ks = [g for g in r["gauges"] if "local_k_per_m" in g]
-        axes[2].plot([g["distance_m"] - 0.5 * (g["x_m"] - p["x_m"]) for p, g in zip(r["gauges"], r["gauges"][1:])],
-                     [g["local_k_per_m"] for g in ks], st, label=r["label"])
+        pairs = list(zip(r["gauges"], r["gauges"][1:]))   # local_k_per_m is on the second of each pair
+        axes[2].plot([g["distance_m"] - 0.5 * (g["x_m"] - p["x_m"]) for p, g in pairs],
+                     [g["local_k_per_m"] for _, g in pairs], st, label=r["label"])
     k_lin = results[0]["linear_k_per_m"]
     axes[0].axhspan(0.97, 1.03, color="0.9", zorder=0)
     axes[0].set_ylabel("a1 / a_B (whole) or a1 / a_I (hybrid); grey +-3 %")

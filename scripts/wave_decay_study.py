@@ -118,17 +118,40 @@ def equivalent_viscosity_m2_s(p):
     return p["nu_m2_s"]
 
 
-def harmonic_fit(t, y, omega):
-    """Least squares y = c + a1 cos wt + b1 sin wt + a2 cos 2wt + b2 sin 2wt; amplitudes of w and 2w."""
+def harmonic_coefficients(t, y, omega):
+    """Least squares y = c + a1 cos wt + b1 sin wt + a2 cos 2wt + b2 sin 2wt: (c, a1, b1, a2, b2)."""
     A = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t),
                          np.cos(2 * omega * t), np.sin(2 * omega * t)])
     coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    return coef
+
+
+def harmonic_fit(t, y, omega):
+    """The amplitudes of w and 2w and the mean of harmonic_coefficients' fit."""
+    coef = harmonic_coefficients(t, y, omega)
     return math.hypot(coef[1], coef[2]), math.hypot(coef[3], coef[4]), coef[0]
 
 
 def whole_period_window(t0, t1, period_s):
     n = int(math.floor((t1 - t0) / period_s + 1e-9))
     return n, t0, t0 + n * period_s
+
+
+def incident_window(t_last, x_m, flume_length_m, cg):
+    """(periods, start, end) of fully ramped incident wave at x from the paddle: from the ramp's passage
+    plus the front margin, t_ramp + x/c_g + margin, to the end of the run or the return of the far
+    wall's reflection, (2 L - x)/c_g, cut to whole periods."""
+    return whole_period_window(RAMP_S + x_m / cg + FRONT_MARGIN_PERIODS * PERIOD_S,
+                               min(t_last, (2 * flume_length_m - x_m) / cg), PERIOD_S)
+
+
+def generated_amplitude_m(exchange, theory, omega):
+    """The far-field amplitude of the paddle motion run: its first harmonic after the ramp times Biesel's
+    H/S (nan if less than a period follows the ramp)."""
+    tx, x = exchange["t_s"], exchange["controller.paddle_x_m"]
+    n, a, b = whole_period_window(RAMP_S, float(tx[-1]), PERIOD_S)
+    sel = (tx >= a) & (tx <= b)
+    return theory["c0_piston_H_over_S"] * harmonic_fit(tx[sel], x[sel], omega)[0] if n >= 1 else float("nan")
 
 
 def run_variant(flume, name, runs_dir, threads, time_limit_s, scene_dir=SCENE_DIR):
@@ -172,26 +195,20 @@ def analyse(name, label, run_dir, scene_path, flume=None):
     t_last = float(t[-1])
 
     # Generation: the paddle's first harmonic after the ramp, through Biesel.
-    tx, x = exchange["t_s"], exchange["controller.paddle_x_m"]
-    n_p, a_p, b_p = whole_period_window(RAMP_S, float(tx[-1]), PERIOD_S)
-    sel = (tx >= a_p) & (tx <= b_p)
-    paddle_amp_m = harmonic_fit(tx[sel], x[sel], omega)[0] if n_p >= 1 else float("nan")
-    generated_amp_m = theory["c0_piston_H_over_S"] * paddle_amp_m
+    generated_amp_m = generated_amplitude_m(exchange, theory, omega)
+    paddle_amp_m = generated_amp_m / theory["c0_piston_H_over_S"]
 
     # The paddle gauge (0.04 m in front of the moving paddle), from the end of the ramp to the return of
     # the reflection. Its evanescent part is in quadrature with the progressive one and adds < 0.2 % to
     # the amplitude there, so its a1 / a_B checks the generation.
-    n_g, a_g, b_g = whole_period_window(RAMP_S + FRONT_MARGIN_PERIODS * PERIOD_S,
-                                        min(t_last, 2 * p["flume_length_m"] / cg), PERIOD_S)
+    n_g, a_g, b_g = incident_window(t_last, 0.0, p["flume_length_m"], cg)
     sel = (t >= a_g) & (t <= b_g) & np.isfinite(probes["eta_paddle_m"])
     paddle_gauge_a1_m = harmonic_fit(t[sel], probes["eta_paddle_m"][sel], omega)[0] if n_g >= 1 else float("nan")
 
     gauges = []
     for gname, xg in p["gauges"]:
         col = gname + "_m"
-        t_open = RAMP_S + xg / cg + FRONT_MARGIN_PERIODS * PERIOD_S
-        t_close = min(t_last, (2 * p["flume_length_m"] - xg) / cg)
-        n, w0, w1 = whole_period_window(t_open, t_close, PERIOD_S)
+        n, w0, w1 = incident_window(t_last, xg, p["flume_length_m"], cg)
         g = {"name": gname, "x_m": xg, "periods": n, "window_s": [round(w0, 3), round(w1, 3)]}
         if n >= 1 and col in probes:
             s = (t >= w0) & (t <= w1) & np.isfinite(probes[col])

@@ -81,8 +81,7 @@ PacketFlume packet_flume(double d, double g, double gauge_distance_m, const Pack
   const double x0 = margin + half + 0.5 * sigma;
   const double period = 2.0 * std::numbers::pi / omega0;
   const int modes = packet_mode_count(ex.modes_per_depth, d, g, length, period / ex.steps_per_period);
-  PacketFlume p{LinearFlume({d, length, modes, g}), k0, omega0, 2.0 * std::numbers::pi / omega0, sigma, margin, half,
-                x0, 0.0};
+  PacketFlume p{LinearFlume({d, length, modes, g}), k0, omega0, period, sigma, margin, half, x0, 0.0};
   const double pref = (2.0 / length) * ex.amplitude_m * std::sqrt(2.0 * std::numbers::pi) * sigma * 0.5;
   auto& eta = p.flume.eta_modes();
   auto& psi = p.flume.psi_modes();
