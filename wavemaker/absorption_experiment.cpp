@@ -310,5 +310,42 @@ std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& co
   return c;
 }
 
-}  // namespace coflume::wavemaker
+std::optional<Amplification> check_amplification(const PistonControllerConfig& config, const FlumeExtent& flume) {
+  const double d = config.depth_m, g = config.gravity_m_per_s2;
+  const double f_lo = std::sqrt(g * d) / (2.0 * flume.length_m);
+  if (!(flume.length_m > 0.0) || !(flume.max_frequency_hz > f_lo))
+    throw std::invalid_argument("check_amplification: expected a flume length > 0 and a top frequency above its "
+                                "lowest seiche");
+  if (config.absorption.filter == "none") return std::nullopt;
+  PistonControllerConfig analysed = config;
+  analysed.generation = GenerationConfig{};
+  analysed.generation.signal = "none";
+  const PistonController controller(analysed);
+  const int n = kScannedFrequencies;
+  const double ratio = std::pow(flume.max_frequency_hz / f_lo, 1.0 / (n - 1));
+  std::vector<double> f(static_cast<std::size_t>(n)), r(f.size());
+  int worst = -1;
+  double worst_efold = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    f[u] = f_lo * std::pow(ratio, i);
+    const double omega = 2.0 * std::numbers::pi * f[u];
+    r[u] = analytic_reflection(controller, omega, flume.step_s);
+    if (!(r[u] > 1.0)) continue;
+    const double efold = 2.0 * flume.length_m / group_velocity_m_per_s(omega, d, g) / std::log(r[u]);
+    if (efold < worst_efold) {
+      worst_efold = efold;
+      worst = i;
+    }
+  }
+  if (worst < 0) return std::nullopt;
+  int a = worst, b = worst;
+  while (a > 0 && r[static_cast<std::size_t>(a - 1)] > 1.0) --a;
+  while (b + 1 < n && r[static_cast<std::size_t>(b + 1)] > 1.0) ++b;
+  const auto w = static_cast<std::size_t>(worst);
+  const double omega = 2.0 * std::numbers::pi * f[w];
+  return Amplification{f[static_cast<std::size_t>(a)], f[static_cast<std::size_t>(b)], f[w],
+                       wave_number_per_m(omega, d, g) * d, r[w], worst_efold};
+}
 
+}  // namespace coflume::wavemaker

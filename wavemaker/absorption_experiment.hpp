@@ -92,6 +92,28 @@ struct AbsorptionCheck {
 };
 std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& controller);
 
+// Where the absorber gives back more than it receives, |R| > 1. In a flume of length L closed by a
+// fully reflecting structure a wave of frequency f then grows by |R(f)| every round trip 2L / c_g(f):
+// an e-fold time T_e = (2L / c_g(f)) / ln|R(f)| unless the fluid damps it (the modal flume does not).
+// Scanned on a logarithmic grid of kScannedFrequencies from the flume's lowest seiche c0 / (2L),
+// c0 = sqrt(g h), to max_frequency_hz (the shortest wave the fluid carries), with the loop sampled at
+// step_s (0: continuous). Reports the frequency of the shortest T_e and the band of |R| > 1 around it;
+// empty when |R| <= 1 over the whole scan.
+struct FlumeExtent {
+  double length_m = 0.0;          // paddle to the reflecting structure
+  double max_frequency_hz = 0.0;  // the shortest wave the fluid carries
+  double step_s = 0.0;            // the loop's sample-and-hold step (0: continuous)
+};
+struct Amplification {
+  double f_lo_hz, f_hi_hz;  // the band of |R| > 1 around f_hz
+  double f_hz, kh;          // where T_e is shortest
+  double reflection;        // |R| there
+  double efold_time_s;      // T_e there
+};
+inline constexpr int kScannedFrequencies = 4000;
+std::optional<Amplification> check_amplification(const PistonControllerConfig& controller,
+                                                 const FlumeExtent& flume);
+
 // Drift under a constant gauge bias, feedback model (a) of docs/theory.md section 3: the controller
 // alone (generation off), its measured elevation held at bias_m for duration_s in steps of step_s
 // (duration_s <= 0: ten times the drift loop's time scale, 2 pi / omega_c for pi_position_loop, tau_d

@@ -106,6 +106,69 @@ double shortest_generated_period_s(const scene::Scene& scene) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// The communication step where the scene fixes it (coupling.step_s, or the modal flume's
+// linear_flume.max_step_s, which it follows); NaN where the loop follows the SPH fluid's own step.
+double fixed_loop_step_s(const scene::Scene& scene) {
+  if (scene.coupling.communication_step == "fixed") return scene.coupling.step_s;
+  if (scene.fluid == "linear") return scene.linear.max_step_s;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The shortest wave an SPH fluid is taken to carry, in particle spacings: shorter waves span fewer
+// than five kernel supports and are damped within a few wavelengths.
+constexpr double kShortestSphWavelengthD0 = 10.0;
+
+// What check_amplification scans for the scene: the paddle's distance to the far end of the water
+// (the modal flume's length; the fills' largest x less the paddle's rest position for SPH and the
+// hybrid), up to the shortest wave the fluid carries (the modal flume's top mode; 10 d0 for SPH; the
+// lower of the far field's top mode and that for the hybrid), the loop sampled at its fixed step.
+std::optional<wavemaker::FlumeExtent> flume_extent(const scene::Scene& scene) {
+  wavemaker::FlumeExtent e;
+  const double step = fixed_loop_step_s(scene);
+  e.step_s = std::isfinite(step) ? step : 0.0;
+  const double g = scene.controller->gravity_m_per_s2, d = scene.controller->depth_m;
+  std::vector<double> k_max;
+  if (scene.fluid == "linear") {
+    e.length_m = scene.linear.length_m;
+    k_max.push_back(scene.linear.mode_count * std::numbers::pi / scene.linear.length_m);
+  } else {
+    double x_end = -std::numeric_limits<double>::infinity();
+    for (const auto& fill : scene.geometry.fills)
+      for (const auto& v : fill.polygon) x_end = std::max(x_end, v.x());
+    e.length_m = x_end - scene.geometry.paddle.rest_x_m;
+    k_max.push_back(2.0 * std::numbers::pi / (kShortestSphWavelengthD0 * scene.d0_m));
+    if (scene.fluid == "hybrid") k_max.push_back(scene.hybrid.modes_per_depth / scene.hybrid.far_depth_m);
+  }
+  const double k = *std::min_element(k_max.begin(), k_max.end());
+  e.max_frequency_hz = wavemaker::angular_frequency_rad_per_s(k, d, g) / (2.0 * std::numbers::pi);
+  if (!(e.length_m > 0.0) || !(e.max_frequency_hz > std::sqrt(g * d) / (2.0 * e.length_m))) return std::nullopt;
+  return e;
+}
+
+// A line when the absorber amplifies somewhere in that band (wavemaker::check_amplification), a
+// warning when the run lasts longer than the e-fold time of the fastest-growing wave.
+std::string amplification_lines(const scene::Scene& scene) {
+  const auto extent = flume_extent(scene);
+  if (!extent) return "";
+  const auto a = wavemaker::check_amplification(*scene.controller, *extent);
+  if (!a) return "";
+  std::string out = fmt::format(
+      "amplifies:      |R| > 1 at {:.3g}-{:.3g} Hz, up to {:.2f} at {:.3g} Hz (kh {:.3g}): with a reflecting "
+      "structure {:.3g} m away a wave there grows e-fold every {:.0f} s unless the fluid damps it "
+      "(analytic, scanned {:.3g}-{:.3g} Hz, docs/wavemaker.md)\n",
+      a->f_lo_hz, a->f_hi_hz, a->reflection, a->f_hz, a->kh, extent->length_m, a->efold_time_s,
+      std::sqrt(scene.controller->gravity_m_per_s2 * scene.controller->depth_m) / (2.0 * extent->length_m),
+      extent->max_frequency_hz);
+  if (scene.end_time_s > a->efold_time_s) {
+    const double efolds = scene.end_time_s / a->efold_time_s;
+    const std::string growth = efolds < 27.6 ? fmt::format("{:.2g} times", std::exp(efolds)) : "more than 1e12 times";
+    out += fmt::format("WARNING:        the run ({:g} s) outlasts that e-fold time: in a flume that does not damp "
+                       "{:.3g} Hz its amplitude there can grow {}\n",
+                       scene.end_time_s, a->f_hz, growth);
+  }
+  return out;
+}
+
 // The controller line and, for an absorbing controller with a wave of known frequency, what its
 // absorption gives at that wave (wavemaker::check_absorption) and a warning outside its band.
 std::string controller_lines(const scene::Scene& scene) {
@@ -114,7 +177,7 @@ std::string controller_lines(const scene::Scene& scene) {
   std::string out = fmt::format("controller:     generation {}, absorption {}, drift {}\n", c.generation.signal,
                                 c.absorption.filter, c.drift.method);
   const auto check = wavemaker::check_absorption(c);
-  if (!check) return out;
+  if (!check) return out + amplification_lines(scene);
   const std::string kh = check->kh_lo == check->kh_hi ? fmt::format("kh {:.3g}", check->kh_lo)
                                                       : fmt::format("kh {:.3g}-{:.3g}", check->kh_lo, check->kh_hi);
   out += fmt::format("absorption:     |R| {} {:.1f} % at the wave's {}", check->kh_lo == check->kh_hi ? "=" : "<=",
@@ -123,15 +186,7 @@ std::string controller_lines(const scene::Scene& scene) {
   if (check->band) out += fmt::format("; |R| <= 5 % for kh {:.2f}-{:.2f}", check->band->lo, check->band->hi);
   out += " (analytic, continuous loop, docs/wavemaker.md)\n";
   if (!check->warning.empty()) out += "WARNING:        " + check->warning + "\n";
-  return out;
-}
-
-// The communication step where the scene fixes it (coupling.step_s, or the modal flume's
-// linear_flume.max_step_s, which it follows); NaN where the loop follows the SPH fluid's own step.
-double fixed_loop_step_s(const scene::Scene& scene) {
-  if (scene.coupling.communication_step == "fixed") return scene.coupling.step_s;
-  if (scene.fluid == "linear") return scene.linear.max_step_s;
-  return std::numeric_limits<double>::quiet_NaN();
+  return out + amplification_lines(scene);
 }
 
 // The sampled loop (the explicit coupling at a fixed communication step) measured by packet experiments

@@ -170,6 +170,29 @@ TEST(FlumeCommand, CheckReportsTheAbsorptionAtTheWaveAndWarnsOutsideTheFiltersBa
   EXPECT_NE(text.find("WARNING:        the wave's kh 0.678-2.52 leaves the band"), std::string::npos) << text;
 }
 
+// `flume check` says where the absorber reflects more than it receives (wavemaker::check_amplification,
+// whose growth the modal flume shows in AbsorberAmplification) and warns when the run outlasts the
+// e-fold time there: the JONSWAP surrogate (gauge on the paddle, T/100) amplifies from 4.7 Hz up to its
+// top mode and runs 1300 s against an e-fold time of 356 s; the SPH JONSWAP scene (gauge 0.06 m ahead,
+// continuous loop, waves down to 10 d0 = 3.95 Hz) amplifies only slightly at 2.6 Hz (e-fold 954 s) and
+// runs 270 s, so it is told without a warning.
+TEST(FlumeCommand, CheckSaysWhereTheAbsorberAmplifiesAndWarnsWhenTheRunOutlastsItsGrowth) {
+  const auto check = [&](const std::string& name) {
+    const fs::path out = fresh_dir("check_" + name + ".txt");
+    const std::string scene = std::string(COFLUME_SOURCE_DIR) + "/cases/semi_infinite_flume/" + name + ".yaml";
+    EXPECT_EQ(std::system((kFlume + " check " + scene + " --no-timing > " + out.string() + " 2>&1").c_str()), 0);
+    std::ifstream in(out);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string linear = check("linear_jonswap");
+  EXPECT_NE(linear.find("amplifies:      |R| > 1 at 4.71-7.9 Hz, up to 1.33"), std::string::npos) << linear;
+  EXPECT_NE(linear.find("WARNING:        the run (1300 s) outlasts that e-fold time"), std::string::npos) << linear;
+  const std::string sph = check("sph_jonswap_adami");
+  EXPECT_NE(sph.find("amplifies:      |R| > 1 at 2.55-2.64 Hz, up to 1.04"), std::string::npos) << sph;
+  EXPECT_NE(sph.find("scanned 0.152-3.95 Hz"), std::string::npos) << sph;
+  EXPECT_EQ(sph.find("outlasts that e-fold time"), std::string::npos) << sph;
+}
+
 // `flume check` of a scene whose loop runs at a fixed communication step measures that sampled loop
 // with packets in the modal flume and warns where it diverges; the oracle is the scene's own run. The
 // semi-infinite linear flume (G1 at T/100) is stable and says so with its |R|; the absorber study's
