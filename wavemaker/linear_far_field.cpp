@@ -50,6 +50,17 @@ PistonControllerConfig inlet_controller_config(PistonControllerConfig c, const L
   return c;
 }
 
+TwoSignalInletConfig two_signal_inlet_config(TwoSignalInletConfig c, const LinearFarFieldConfig& far) {
+  TwoSignalAbsorberConfig& a = c.absorber;
+  a.depth_m = far.depth_m;
+  a.section_distance_m = far.inlet_gauge_distance_m;
+  a.gravity_m_per_s2 = far.gravity_m_per_s2;
+  if (!(a.sample_step_s > 0.0)) a.sample_step_s = two_signal_default_sample_step_s(a.depth_m, a.gravity_m_per_s2);
+  if (!(a.kernel_duration_s > 0.0))
+    a.kernel_duration_s = two_signal_default_kernel_duration_s(a.depth_m, a.gravity_m_per_s2);
+  return c;
+}
+
 double face_model_length_m(double depth_m, double valid_until_s, double gravity_m_per_s2) {
   return 0.5 * std::sqrt(gravity_m_per_s2 * depth_m) * valid_until_s + 10.0 * depth_m;
 }

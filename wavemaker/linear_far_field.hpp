@@ -24,6 +24,7 @@
 
 #include "wavemaker/linear_flume.hpp"
 #include "wavemaker/piston_controller.hpp"
+#include "wavemaker/two_signal_inlet.hpp"
 
 #include <utility>
 
@@ -96,5 +97,10 @@ double face_model_length_m(double depth_m, double valid_until_s, double gravity_
 // The inlet's absorbing controller built from `base` (its absorption, drift and solver): the target
 // taken as an input (tau), no generation, the far field's depth, gravity and inlet gauge distance.
 PistonControllerConfig inlet_controller_config(PistonControllerConfig base, const LinearFarFieldConfig& far);
+
+// The two-signal inlet built from `base` (its sample step, kernel length, response band, taper and
+// drift): the far field's depth, gravity and inlet gauge distance as the section distance; a sample
+// step or kernel duration of 0 takes two_signal_default_sample_step_s / _kernel_duration_s there.
+TwoSignalInletConfig two_signal_inlet_config(TwoSignalInletConfig base, const LinearFarFieldConfig& far);
 
 }  // namespace coflume::wavemaker

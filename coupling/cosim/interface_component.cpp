@@ -58,10 +58,7 @@ ComponentDescription InterfaceComponent::make_description(const InterfaceCompone
 InterfaceComponent::InterfaceComponent(InterfaceComponentConfig config, std::string model_name)
     : Component(make_description(config, std::move(model_name))), config_(std::move(config)), far_(config_.far_field) {
   if (config_.two_signal) {
-    wavemaker::TwoSignalAbsorberConfig& a = config_.two_signal->absorber;
-    a.depth_m = config_.far_field.depth_m;
-    a.section_distance_m = config_.far_field.inlet_gauge_distance_m;
-    a.gravity_m_per_s2 = config_.far_field.gravity_m_per_s2;
+    config_.two_signal = wavemaker::two_signal_inlet_config(*config_.two_signal, config_.far_field);
     two_ = std::make_unique<wavemaker::TwoSignalInlet>(*config_.two_signal);
   } else {
     config_.inlet = wavemaker::inlet_controller_config(config_.inlet, config_.far_field);

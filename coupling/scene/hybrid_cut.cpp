@@ -330,18 +330,13 @@ wavemaker::PistonControllerConfig inlet_controller_request(const HybridInletRequ
 wavemaker::TwoSignalInletConfig two_signal_inlet_config(const Scene& s) {
   const HybridRequest& h = s.hybrid;
   const TwoSignalInletRequest& r = h.inlet.two_signal;
-  const double d = h.far_depth_m, g = s.physics.gravity_m_s2;
   wavemaker::TwoSignalInletConfig c;
-  c.absorber.depth_m = d;
-  c.absorber.section_distance_m = h.inlet_gauge_distance_m;
-  c.absorber.gravity_m_per_s2 = g;
-  c.absorber.sample_step_s = r.sample_step_s > 0.0 ? r.sample_step_s : wavemaker::two_signal_default_sample_step_s(d, g);
-  c.absorber.kernel_duration_s =
-      r.kernel_duration_s > 0.0 ? r.kernel_duration_s : wavemaker::two_signal_default_kernel_duration_s(d, g);
+  c.absorber.sample_step_s = r.sample_step_s;
+  c.absorber.kernel_duration_s = r.kernel_duration_s;
   c.absorber.full_response_kh = r.full_response_kh;
   c.absorber.taper_ratio = r.taper_ratio;
   c.drift = r.drift;
-  return c;
+  return wavemaker::two_signal_inlet_config(c, far_field_config(s));
 }
 
 Scene whole_flume_scene(const Scene& hybrid) {
