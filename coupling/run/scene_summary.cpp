@@ -119,8 +119,8 @@ double fixed_loop_step_s(const scene::Scene& scene) {
 constexpr double kShortestSphWavelengthD0 = 10.0;
 
 // What check_amplification scans for the scene: the paddle's distance to the far end of the water
-// (the modal flume's length; the fills' largest x less the paddle's rest position for SPH and the
-// hybrid), up to the shortest wave the fluid carries (the modal flume's top mode; 10 d0 for SPH; the
+// (the modal flume's length; the fills' largest x less the real paddle's rest position for SPH and
+// the hybrid), up to the shortest wave the fluid carries (the modal flume's top mode; 10 d0 for SPH; the
 // lower of the far field's top mode and that for the hybrid), the loop sampled at its fixed step.
 std::optional<wavemaker::FlumeExtent> flume_extent(const scene::Scene& scene) {
   wavemaker::FlumeExtent e;
@@ -137,7 +137,11 @@ std::optional<wavemaker::FlumeExtent> flume_extent(const scene::Scene& scene) {
       for (const auto& v : fill.polygon) x_end = std::max(x_end, v.x());
     e.length_m = x_end - scene.geometry.paddle.rest_x_m;
     k_max.push_back(2.0 * std::numbers::pi / (kShortestSphWavelengthD0 * scene.d0_m));
-    if (scene.fluid == "hybrid") k_max.push_back(scene.hybrid.modes_per_depth / scene.hybrid.far_depth_m);
+    if (scene.fluid == "hybrid") {
+      // The near field's paddle is the inlet, interface_x_m in front of the real one.
+      e.length_m += scene.hybrid.interface_x_m;
+      k_max.push_back(scene.hybrid.modes_per_depth / scene.hybrid.far_depth_m);
+    }
   }
   const double k = *std::min_element(k_max.begin(), k_max.end());
   e.max_frequency_hz = wavemaker::angular_frequency_rad_per_s(k, d, g) / (2.0 * std::numbers::pi);

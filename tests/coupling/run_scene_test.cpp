@@ -175,7 +175,7 @@ TEST(FlumeCommand, CheckReportsTheAbsorptionAtTheWaveAndWarnsOutsideTheFiltersBa
 // e-fold time there: the JONSWAP surrogate (gauge on the paddle, T/100) amplifies from 4.7 Hz up to its
 // top mode and runs 1300 s against an e-fold time of 356 s; the SPH JONSWAP scene (gauge 0.06 m ahead,
 // continuous loop, waves down to 10 d0 = 3.95 Hz) amplifies only slightly at 2.6 Hz (e-fold 954 s) and
-// runs 270 s, so it is told without a warning.
+// runs 270 s, so it is told without a warning; the hybrid measures from its real paddle.
 TEST(FlumeCommand, CheckSaysWhereTheAbsorberAmplifiesAndWarnsWhenTheRunOutlastsItsGrowth) {
   const auto check = [&](const std::string& name) {
     const fs::path out = fresh_dir("check_" + name + ".txt");
@@ -191,6 +191,9 @@ TEST(FlumeCommand, CheckSaysWhereTheAbsorberAmplifiesAndWarnsWhenTheRunOutlastsI
   EXPECT_NE(sph.find("amplifies:      |R| > 1 at 2.55-2.64 Hz, up to 1.04"), std::string::npos) << sph;
   EXPECT_NE(sph.find("scanned 0.152-3.95 Hz"), std::string::npos) << sph;
   EXPECT_EQ(sph.find("outlasts that e-fold time"), std::string::npos) << sph;
+  // The hybrid's controller is the real paddle's: the wall stands 5.865 m from it, not from the inlet.
+  const std::string hybrid = check("sph_hybrid");
+  EXPECT_NE(hybrid.find("structure 5.87 m away"), std::string::npos) << hybrid;
 }
 
 // `flume check` of a scene whose loop runs at a fixed communication step measures that sampled loop
