@@ -114,8 +114,9 @@ double fixed_loop_step_s(const scene::Scene& scene) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-// The shortest wave an SPH fluid is taken to carry, in particle spacings: shorter waves span fewer
-// than five kernel supports and are damped within a few wavelengths.
+// The shortest wave an SPH fluid is taken to carry, in particle spacings: an assumed limit, where a
+// wave spans 4-8 smoothing lengths (h = 1.3-2.3 d0 in the shipped scenes) and a few particles carry
+// each half of its orbit; not measured (the wave-decay study's waves are 200 d0 long).
 constexpr double kShortestSphWavelengthD0 = 10.0;
 
 // What check_amplification scans for the scene: the paddle's distance to the far end of the water
