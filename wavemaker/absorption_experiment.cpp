@@ -313,9 +313,9 @@ std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& co
 std::optional<Amplification> check_amplification(const PistonControllerConfig& config, const FlumeExtent& flume) {
   const double d = config.depth_m, g = config.gravity_m_per_s2;
   const double f_lo = std::sqrt(g * d) / (2.0 * flume.length_m);
-  if (!(flume.length_m > 0.0) || !(flume.max_frequency_hz > f_lo))
-    throw std::invalid_argument("check_amplification: expected a flume length > 0 and a top frequency above its "
-                                "lowest seiche");
+  if (!(d > 0.0) || !(flume.length_m > 0.0) || !(flume.max_frequency_hz > f_lo))
+    throw std::invalid_argument("check_amplification: expected a depth > 0, a flume length > 0 and a top frequency "
+                                "above its lowest seiche");
   if (config.absorption.filter == "none") return std::nullopt;
   PistonControllerConfig analysed = config;
   analysed.generation = GenerationConfig{};

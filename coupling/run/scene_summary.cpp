@@ -128,6 +128,7 @@ std::optional<wavemaker::FlumeExtent> flume_extent(const scene::Scene& scene) {
   const double step = fixed_loop_step_s(scene);
   e.step_s = std::isfinite(step) ? step : 0.0;
   const double g = scene.controller->gravity_m_per_s2, d = scene.controller->depth_m;
+  if (!(d > 0.0)) return std::nullopt;
   std::vector<double> k_max;
   if (scene.fluid == "linear") {
     e.length_m = scene.linear.length_m;

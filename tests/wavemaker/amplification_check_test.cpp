@@ -86,9 +86,12 @@ TEST(AmplificationCheck, ReportsNothingWhereTheAbsorberNeverGivesBackMoreThanItR
   EXPECT_FALSE(check_amplification(none, flume()));
 }
 
-TEST(AmplificationCheck, RefusesAFlumeWithoutLengthOrBand) {
+TEST(AmplificationCheck, RefusesAFlumeWithoutDepthLengthOrBand) {
   const auto c = gauge_ahead_of_the_paddle();
   EXPECT_THROW(check_amplification(c, {.length_m = 0.0, .max_frequency_hz = 8.0}), std::invalid_argument);
+  auto no_depth = c;
+  no_depth.depth_m = 0.0;
+  EXPECT_THROW(check_amplification(no_depth, flume()), std::invalid_argument);
   // The lowest seiche of a 5.865 m flume 0.325 m deep is sqrt(g h) / (2 L) = 0.152 Hz.
   EXPECT_THROW(check_amplification(c, {.length_m = 5.865, .max_frequency_hz = 0.15}), std::invalid_argument);
 }
