@@ -226,6 +226,16 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   o.gauge_distance_m = c.gauge_distance_m;
   o.gravity_m_s2 = c.gravity_m_per_s2;
   o.segment_s = a.segment_s;
+  const bool regular = c.generation.signal == "regular" || c.generation.signal == "regular_second_order";
+  const bool spectrum = c.generation.signal == "jonswap" || c.generation.signal == "pierson_moskowitz";
+  if (a.band_hz.size() == 2) {
+    o.band_lo_hz = a.band_hz[0];
+    o.band_hi_hz = a.band_hz[1];
+  } else if (spectrum) {  // the generated band, as the signal builds it (default 0.5-3 f_p)
+    const double tp = c.generation.peak_period_s;
+    o.band_lo_hz = std::isnan(c.generation.min_frequency_hz) ? 0.5 / tp : c.generation.min_frequency_hz;
+    o.band_hi_hz = std::isnan(c.generation.max_frequency_hz) ? 3.0 / tp : c.generation.max_frequency_hz;
+  }
   const wavemaker::AbsorberReflection r = wavemaker::absorber_reflection(eta, x, x_target, dt, o);
 
   auto analysed = c;
@@ -233,16 +243,14 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   analysed.generation.signal = "none";
   const wavemaker::PistonController design(analysed);
   std::string csv = "f_hz,kh,S_incoming_m2_per_hz,S_outgoing_m2_per_hz,R,R_analytic_with_hold,R_analytic_continuous,singular\n";
-  double m_in = 0.0, m_analytic = 0.0, worst_difference = 0.0, peak = 0.0;
-  for (const auto& b : r.bins)
-    if (!b.singular) peak = std::max(peak, b.s_incoming_m2_per_hz);
+  double m_in = 0.0, m_analytic = 0.0, worst_difference = 0.0;
   for (const auto& b : r.bins) {
     const double omega = 2.0 * std::numbers::pi * b.f_hz;
     const double held = wavemaker::analytic_reflection(design, omega, dt);
     const double continuous = wavemaker::analytic_reflection(design, omega, 0.0);
     csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.f_hz, b.kh, b.s_incoming_m2_per_hz, b.s_outgoing_m2_per_hz,
                        b.reflection, held, continuous, b.singular ? 1 : 0);
-    if (b.singular || b.s_incoming_m2_per_hz < o.bulk_threshold * peak) continue;
+    if (!b.in_bulk) continue;
     m_in += b.s_incoming_m2_per_hz;
     m_analytic += b.s_incoming_m2_per_hz * held * held;
     worst_difference = std::max(worst_difference, std::abs(b.reflection - held));
@@ -250,7 +258,6 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   run::write_file_atomically(dir / "absorber_reflection.csv", csv);
   // The paddle over the window: its largest one-period running mean (the drift; the period is the
   // wave's, or the spectrum's peak), its largest displacement, against the signal's nominal stroke.
-  const bool regular = c.generation.signal == "regular" || c.generation.signal == "regular_second_order";
   const double period_s = regular ? c.generation.period_s : c.generation.peak_period_s;
   // For a spectrum the one-period mean still passes most of its longest components (a 0.5 f_p one by
   // 64 %); the mean over ten peak periods passes at most 6 % of anything in the generated band.
@@ -287,6 +294,7 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
       {"gauge_distance_m", c.gauge_distance_m},
       {"bulk_band_hz", {r.bulk_lo_hz, r.bulk_hi_hz}},
       {"bulk_threshold_of_peak", o.bulk_threshold},
+      {"bulk_search_band_hz", {o.band_lo_hz, o.band_hi_hz}},
       {"bulk_reflection_coefficient", r.bulk_reflection},
       {"bulk_reflection_analytic_with_hold", m_in > 0.0 ? std::sqrt(m_analytic / m_in) : 0.0},
       {"largest_difference_from_analytic_in_band", worst_difference},
@@ -313,7 +321,9 @@ void register_reflection_command(CLI::App& app) {
                   "--spectral: segment length [s] (default: the largest power of two of samples within a quarter "
                   "of the window); Hann taper, half overlap")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--band-hz", a->band_hz, "--spectral: LO,HI band of the bulk figures [Hz] (default: f_p/2 to 3 f_p)")
+  cmd->add_option("--band-hz", a->band_hz,
+                  "--spectral, --absorber: LO,HI band of the bulk figures [Hz] (default: f_p/2 to 3 f_p; --absorber "
+                  "with a regular wave: every bin)")
       ->delimiter(',')
       ->expected(2);
   cmd->add_option("--plot-script", a->plot_script, "--spectral: path of plot_reflection_spectrum.py (default: found as flume controller finds its script)");

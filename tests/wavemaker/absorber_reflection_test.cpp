@@ -93,6 +93,34 @@ TEST(AbsorberReflection, RecoversAPrescribedReflectionAtThePaddleAndAtADistance)
   }
 }
 
+// A slow fall of the mean level (what an SPH flume that loses depth gives the gauge: 1 mm per 10 s,
+// seen arriving at the paddle) puts its energy into the lowest bins, above 5 % of the sea's peak, where
+// the paddle reflects it whole; with the bulk band at the sea's 0.5-3 f_p the bulk figure is the sea's
+// again, within 0.001 of the truth, and no bin outside the band counts.
+TEST(AbsorberReflection, TheBulkBandKeepsADriftingMeanLevelOutOfTheSeasReflection) {
+  Records rec = synthesise(0.0);
+  for (std::size_t n = 0; n < samples; ++n) rec.eta[n] -= 1e-4 * dt * static_cast<double>(n);
+  AbsorberReflectionOptions o;
+  o.depth_m = depth;
+  o.segment_s = segment * dt;
+  const AbsorberReflection everything = absorber_reflection(rec.eta, rec.x, rec.x_target, dt, o);
+  EXPECT_LT(everything.bulk_lo_hz, 0.4 * fp);  // the drift's bins count
+  EXPECT_GT(std::abs(everything.bulk_reflection - rec.bulk_truth), 0.01);
+  o.band_lo_hz = 0.5 * fp;
+  o.band_hi_hz = 3.0 * fp;
+  const AbsorberReflection sea = absorber_reflection(rec.eta, rec.x, rec.x_target, dt, o);
+  EXPECT_GE(sea.bulk_lo_hz, 0.5 * fp);
+  EXPECT_LE(sea.bulk_hi_hz, 3.0 * fp);
+  EXPECT_NEAR(sea.bulk_reflection, rec.bulk_truth, 0.001);
+  for (const auto& b : sea.bins)
+    if (b.in_bulk) {
+      EXPECT_GE(b.f_hz, 0.5 * fp);
+      EXPECT_LE(b.f_hz, 3.0 * fp);
+    }
+  o.band_hi_hz = 0.1 * fp;  // lo above hi
+  EXPECT_THROW(absorber_reflection(rec.eta, rec.x, rec.x_target, dt, o), std::invalid_argument);
+}
+
 TEST(AbsorberReflection, RecordsThatDoNotFitAreRefusedWithTheReason) {
   std::vector<double> a(100, 0.0), b(99, 0.0);
   AbsorberReflectionOptions o;

@@ -32,6 +32,8 @@ AbsorberReflection absorber_reflection(std::span<const double> eta_m, std::span<
   if (!(dt_s > 0.0) || !(o.depth_m > 0.0) || !(o.gauge_distance_m >= 0.0)) {
     throw std::invalid_argument("absorber reflection: need dt > 0, a depth > 0 and a gauge distance >= 0");
   }
+  if ((o.band_lo_hz != 0.0 || o.band_hi_hz != 0.0) && !(o.band_lo_hz >= 0.0 && o.band_hi_hz > o.band_lo_hz))
+    throw std::invalid_argument("absorber reflection: the bulk band needs 0 <= lo < hi (or both 0)");
   const std::size_t n = o.segment_s > 0.0 ? static_cast<std::size_t>(std::llround(o.segment_s / dt_s))
                                           : default_segment_samples(samples);
   if (n < 16 || n > samples) {
@@ -119,6 +121,8 @@ AbsorberReflection absorber_reflection(std::span<const double> eta_m, std::span<
   r.segment_samples = n;
   r.segments = segments;
   const double scale = 2.0 * dt_s / (w2 * static_cast<double>(segments));
+  const bool banded = o.band_lo_hz > 0.0 || o.band_hi_hz > 0.0;
+  const auto in_band = [&](double f) { return !banded || (f >= o.band_lo_hz && f <= o.band_hi_hz); };
   double peak = 0.0;
   for (std::size_t j = 0; j < bins; ++j) {
     AbsorberReflectionBin b;
@@ -131,19 +135,21 @@ AbsorberReflection absorber_reflection(std::span<const double> eta_m, std::span<
       b.s_incoming_m2_per_hz = scale * sum_in[j];
       b.s_outgoing_m2_per_hz = scale * sum_out[j];
       b.reflection = b.s_incoming_m2_per_hz > 0.0 ? std::sqrt(b.s_outgoing_m2_per_hz / b.s_incoming_m2_per_hz) : 0.0;
-      peak = std::max(peak, b.s_incoming_m2_per_hz);
+      if (in_band(b.f_hz)) peak = std::max(peak, b.s_incoming_m2_per_hz);
     }
     r.bins.push_back(b);
   }
   double m_in = 0.0, m_out = 0.0;
-  for (const auto& b : r.bins) {
-    if (b.singular || b.s_incoming_m2_per_hz < o.bulk_threshold * peak) continue;
+  for (auto& b : r.bins) {
+    b.in_bulk = !b.singular && in_band(b.f_hz) && b.s_incoming_m2_per_hz >= o.bulk_threshold * peak;
+    if (!b.in_bulk) continue;
     if (r.bulk_lo_hz == 0.0) r.bulk_lo_hz = b.f_hz;
     r.bulk_hi_hz = b.f_hz;
     m_in += b.s_incoming_m2_per_hz;
     m_out += b.s_outgoing_m2_per_hz;
   }
-  if (!(m_in > 0.0)) throw std::invalid_argument("absorber reflection: no wave arrives at the paddle in the record");
+  if (!(m_in > 0.0))
+    throw std::invalid_argument("absorber reflection: no wave arrives at the paddle in the record (or in the bulk band)");
   r.bulk_reflection = std::sqrt(m_out / m_in);
   return r;
 }

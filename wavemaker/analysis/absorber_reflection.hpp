@@ -17,8 +17,10 @@
 // record's transform treats it as periodic: the edges of a record that is not are a small error of a
 // long one. Frequencies where |cos k x| < 0.1 (the gauge near a node of the arriving wave) are left
 // out of a(t) and b(t) and their bins flagged singular.
-// Bulk figure over the bins where S_in is at least `bulk_threshold` of its peak (default 5 %):
-// K_r = sqrt(sum S_out / sum S_in), S_out the density of B.
+// Bulk figure over the bins of [band_lo_hz, band_hi_hz] (both 0: every bin) where S_in is at least
+// `bulk_threshold` of its peak in that band (default 5 %): K_r = sqrt(sum S_out / sum S_in), S_out the
+// density of B. The band keeps what arrives outside the generated sea (a slow drift of the mean level,
+// the seiches) out of a sea's K_r.
 
 #include <cstddef>
 #include <span>
@@ -32,6 +34,8 @@ struct AbsorberReflectionOptions {
   double gravity_m_s2 = 9.81;
   double segment_s = 0.0;           // 0: the largest power of two of samples <= a quarter of the record
   double bulk_threshold = 0.05;     // share of the S_in peak a bin needs for the bulk figure
+  double band_lo_hz = 0.0;          // the bulk figure's band; both 0: every bin
+  double band_hi_hz = 0.0;
   int evanescent_modes = 400;
 };
 
@@ -41,6 +45,7 @@ struct AbsorberReflectionBin {
   double s_outgoing_m2_per_hz = 0.0;  // what leaves it besides the generated wave
   double reflection = 0.0;            // sqrt(S_out / S_in)
   bool singular = false;
+  bool in_bulk = false;               // counted in the bulk figure
 };
 
 struct AbsorberReflection {
