@@ -23,6 +23,14 @@ constexpr double kPacketHalfWidthSigmas = 6.0;
 constexpr double kBandSigmas = 7.0;
 }  // namespace
 
+PistonControllerConfig without_generation(PistonControllerConfig c) {
+  c.generation = GenerationConfig{};
+  c.generation.signal = "none";
+  return c;
+}
+
+double lowest_seiche_hz(double depth_m, double length_m, double g) { return std::sqrt(g * depth_m) / (2.0 * length_m); }
+
 double analytic_reflection(const PistonController& ctrl, double omega, double step_s, int modes) {
   const auto& c = ctrl.config();
   const auto site = paddle_gauge_site(omega, c.depth_m, c.gauge_distance_m, modes, c.gravity_m_per_s2);
@@ -101,9 +109,7 @@ PacketFlume packet_flume(double d, double g, double gauge_distance_m, const Pack
 
 PacketExperimentResult run_packet_absorption(const PistonControllerConfig& controller_config,
                                              const PacketExperimentConfig& ex) {
-  PistonControllerConfig cfg = controller_config;
-  cfg.generation = GenerationConfig{};
-  cfg.generation.signal = "none";
+  const PistonControllerConfig cfg = without_generation(controller_config);
   PistonController ctrl(cfg);
   const double d = cfg.depth_m, g = cfg.gravity_m_per_s2;
   PacketFlume p = packet_flume(d, g, cfg.gauge_distance_m, ex);
@@ -198,9 +204,7 @@ BiasDriftResult run_held_bias_drift(const PistonControllerConfig& controller_con
                                     double duration_s) {
   if (!std::isfinite(bias_m)) throw std::invalid_argument("wavemaker: the gauge bias must be finite");
   if (!(step_s > 0.0)) throw std::invalid_argument("wavemaker: the bias-drift step must be > 0");
-  PistonControllerConfig cfg = controller_config;
-  cfg.generation = GenerationConfig{};
-  cfg.generation.signal = "none";
+  const PistonControllerConfig cfg = without_generation(controller_config);
   PistonController ctrl(cfg);
   if (!(duration_s > 0.0)) {
     const auto& drift = ctrl.drift();
@@ -250,9 +254,7 @@ std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& co
   const bool regular = gen.signal == "regular" || gen.signal == "regular_second_order";
   const bool spectrum = gen.signal == "jonswap" || gen.signal == "pierson_moskowitz";
   if (!regular && !spectrum) return std::nullopt;
-  PistonControllerConfig analysed = config;
-  analysed.generation = GenerationConfig{};
-  analysed.generation.signal = "none";
+  const PistonControllerConfig analysed = without_generation(config);
   const PistonController controller(analysed);
   const double d = config.depth_m, g = config.gravity_m_per_s2;
   const auto kh_of = [&](double f_hz) { return wave_number_per_m(2.0 * std::numbers::pi * f_hz, d, g) * d; };
@@ -312,14 +314,12 @@ std::optional<AbsorptionCheck> check_absorption(const PistonControllerConfig& co
 
 std::optional<Amplification> check_amplification(const PistonControllerConfig& config, const FlumeExtent& flume) {
   const double d = config.depth_m, g = config.gravity_m_per_s2;
-  const double f_lo = std::sqrt(g * d) / (2.0 * flume.length_m);
+  const double f_lo = lowest_seiche_hz(d, flume.length_m, g);
   if (!(d > 0.0) || !(flume.length_m > 0.0) || !(flume.max_frequency_hz > f_lo))
     throw std::invalid_argument("check_amplification: expected a depth > 0, a flume length > 0 and a top frequency "
                                 "above its lowest seiche");
   if (config.absorption.filter == "none") return std::nullopt;
-  PistonControllerConfig analysed = config;
-  analysed.generation = GenerationConfig{};
-  analysed.generation.signal = "none";
+  const PistonControllerConfig analysed = without_generation(config);
   const PistonController controller(analysed);
   const int n = kScannedFrequencies;
   const double ratio = std::pow(flume.max_frequency_hz / f_lo, 1.0 / (n - 1));

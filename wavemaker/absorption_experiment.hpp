@@ -17,6 +17,12 @@
 
 namespace coflume::wavemaker {
 
+// The controller as the analyses here take it: its absorption and drift, no wave of its own.
+PistonControllerConfig without_generation(PistonControllerConfig controller);
+
+// The lowest seiche of a flume of this length and depth, sqrt(g h) / (2 L) [Hz].
+double lowest_seiche_hz(double depth_m, double length_m, double gravity_m_per_s2);
+
 // |R| at omega for the controller's loop gain; step_s > 0 includes coupling_hold_factor(omega, step_s).
 double analytic_reflection(const PistonController& controller, double omega_rad_per_s, double step_s,
                            int evanescent_mode_count = 400);

@@ -238,10 +238,7 @@ nlohmann::json analyse_absorber(const ReflectionArgs& a) {
   }
   const wavemaker::AbsorberReflection r = wavemaker::absorber_reflection(eta, x, x_target, dt, o);
 
-  auto analysed = c;
-  analysed.generation = wavemaker::GenerationConfig{};
-  analysed.generation.signal = "none";
-  const wavemaker::PistonController design(analysed);
+  const wavemaker::PistonController design(wavemaker::without_generation(c));
   std::string csv = "f_hz,kh,S_incoming_m2_per_hz,S_outgoing_m2_per_hz,R,R_analytic_with_hold,R_analytic_continuous,singular\n";
   double m_in = 0.0, m_analytic = 0.0, worst_difference = 0.0;
   for (const auto& b : r.bins) {

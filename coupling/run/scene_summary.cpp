@@ -147,7 +147,7 @@ std::optional<wavemaker::FlumeExtent> flume_extent(const scene::Scene& scene) {
   }
   const double k = *std::min_element(k_max.begin(), k_max.end());
   e.max_frequency_hz = wavemaker::angular_frequency_rad_per_s(k, d, g) / (2.0 * std::numbers::pi);
-  if (!(e.length_m > 0.0) || !(e.max_frequency_hz > std::sqrt(g * d) / (2.0 * e.length_m))) return std::nullopt;
+  if (!(e.length_m > 0.0) || !(e.max_frequency_hz > wavemaker::lowest_seiche_hz(d, e.length_m, g))) return std::nullopt;
   return e;
 }
 
@@ -163,7 +163,7 @@ std::string amplification_lines(const scene::Scene& scene) {
       "structure {:.3g} m away a wave there grows e-fold every {:.0f} s unless the fluid damps it "
       "(analytic, scanned {:.3g}-{:.3g} Hz, docs/wavemaker.md)\n",
       a->f_lo_hz, a->f_hi_hz, a->reflection, a->f_hz, a->kh, extent->length_m, a->efold_time_s,
-      std::sqrt(scene.controller->gravity_m_per_s2 * scene.controller->depth_m) / (2.0 * extent->length_m),
+      wavemaker::lowest_seiche_hz(scene.controller->depth_m, extent->length_m, scene.controller->gravity_m_per_s2),
       extent->max_frequency_hz);
   if (scene.end_time_s > a->efold_time_s) {
     const double efolds = scene.end_time_s / a->efold_time_s;
