@@ -12,6 +12,7 @@
 #include "sph/setup/boundary_particles.hpp"
 #include "sph/setup/geometry.hpp"
 #include "setup_test_scenes.hpp"
+#include "tait_column.hpp"
 
 #include <gtest/gtest.h>
 
@@ -114,6 +115,7 @@ TEST(AdamiWalls, BoundaryParticlesUnderWaterAtRestCarryTheHydrostaticPressureOfT
   const ParticleView v = fluid.particles();
   const double rho0 = 1000.0, g = 9.81, scale = rho0 * g * kLevel_m;
   const double c0 = 10.0 * std::sqrt(g * kLevel_m), b = c0 * c0 * rho0 / 7.0;
+  const test::TaitColumn column = test::tait_column_for(c0);
   int checked = 0, beyond = 0;
   double worst = 0.0;
   for (std::size_t i = 0; i < v.size; ++i) {
@@ -129,7 +131,7 @@ TEST(AdamiWalls, BoundaryParticlesUnderWaterAtRestCarryTheHydrostaticPressureOfT
     // The Tait column's pressure at the particle's depth (sph/setup/hydrostatic_density.hpp: the
     // built fluid carries its own weight), 0.5 % of rho0 g H above rho0 g d at the floor.
     const double depth = kLevel_m - v.z[i];
-    const double expected = b * (std::pow(1.0 + 6.0 / 7.0 * rho0 * g * depth / b, 7.0 / 6.0) - 1.0);
+    const double expected = column.pressure_pa(depth);
     worst = std::max(worst, std::abs(v.p[i] - expected) / scale);
     EXPECT_NEAR(v.rho[i], rho0 * std::pow(1.0 + v.p[i] / b, 1.0 / 7.0), 1e-9 * rho0);
     EXPECT_EQ(v.u[i], 0.0);
@@ -262,8 +264,7 @@ TEST(AdamiWalls, PressureSensorOnTheFloorLineReadsTheHydrostaticPressureAtTheWal
   const double scale = 1000.0 * 9.81 * kLevel_m;
   // The Tait column's pressure at the floor (the built fluid carries its own weight), 0.5 % above
   // rho0 g H at c0 = 10 sqrt(g H).
-  const double b = 100.0 * 9.81 * kLevel_m * 1000.0 / 7.0;
-  const double column = b * (std::pow(1.0 + 6.0 / 7.0 * scale / b, 7.0 / 6.0) - 1.0);
+  const double column = test::tait_column_for(10.0 * std::sqrt(9.81 * kLevel_m)).pressure_pa(kLevel_m);
   EXPECT_GT(column / scale - 1.0, 0.004);
   for (double x : {0.1, 0.2, 0.3}) {
     const double p = evaluate(PointPressureSpec{"floor", x, 0.0}, c);

@@ -5,6 +5,7 @@
 
 #include "sph/physics/delta_sph.hpp"
 #include "sph/physics/tait_equation_of_state.hpp"
+#include "tait_column.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,13 @@ constexpr double kRho0 = 1000.0, kG = 9.81, kC0 = 14.0;
 DeltaSph plain_delta() { return DeltaSph{0.1 * 0.013 * kC0, 1.7e-6, 0.0, 1.0 / (kC0 * kC0)}; }
 DeltaSph corrected_delta() { return DeltaSph{0.1 * 0.013 * kC0, 1.7e-6, kG, 1.0 / (kC0 * kC0)}; }
 
+// The density of the Tait column at a depth, integrated numerically (RK4 in 10 um steps,
+// tests/sph/tait_column.hpp).
+double hydrostatic_density(double depth_m) {
+  const test::TaitColumn column = test::tait_column_for(kC0, kRho0, 7.0, kG);
+  return column.density_kg_m3(column.pressure_by_rk4_pa(depth_m));
+}
+
 TEST(DeltaSph, PairTermFollowsMolteniAndColagrossi) {
   const DeltaSph d = plain_delta();
   const double rho_a = 1001.0, rho_b = 1003.5, m_b = 0.1, r2 = 1.2e-4, F = -35.0;
@@ -26,25 +34,11 @@ TEST(DeltaSph, PairTermFollowsMolteniAndColagrossi) {
   EXPECT_GT(d.rate(rho_a, rho_b, 0.0, 0.0, 0.007, m_b, r2, F), 0.0);   // the lighter particle gains density
 }
 
-// The hydrostatic column of the Tait fluid, integrated to round-off: rho(z) with dp/dz = -rho g,
-// p = B((rho/rho0)^7 - 1), from p = 0 at z = H (RK4 in small steps).
-double hydrostatic_density(const TaitEquationOfState& eos, double depth_m) {
-  double p = 0.0;
-  const int n = 20000;
-  const double dz = depth_m / n;
-  const auto dpdz = [&](double pp) { return kG * eos.density_kg_m3(pp); };   // dp/d(depth)
-  for (int i = 0; i < n; ++i) {
-    const double k1 = dpdz(p), k2 = dpdz(p + 0.5 * dz * k1), k3 = dpdz(p + 0.5 * dz * k2), k4 = dpdz(p + dz * k3);
-    p += dz / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return eos.density_kg_m3(p);
-}
-
 TEST(DeltaSph, HydrostaticCorrectionLeavesAPairOfTheTaitColumnUndiffused) {
   // c0 = 10 sqrt(g H), H = 0.2 m (the still-water tank): a pair near the floor, b 1 cm below a.
   const TaitEquationOfState eos(kRho0, 7.0, kC0);
   const double depth_a = 0.19, dz = 0.01;
-  const double rho_a = hydrostatic_density(eos, depth_a), rho_b = hydrostatic_density(eos, depth_a + dz);
+  const double rho_a = hydrostatic_density(depth_a), rho_b = hydrostatic_density(depth_a + dz);
   const double p_a = eos.pressure_pa(rho_a), p_b = eos.pressure_pa(rho_b);
   const DeltaSph plain = plain_delta(), corrected = corrected_delta();
   const double r2 = dz * dz, F = -35.0, m_b = 0.1;
@@ -61,7 +55,7 @@ TEST(DeltaSph, HydrostaticCorrectionLeavesAPairOfTheTaitColumnUndiffused) {
 
 TEST(DeltaSph, HydrostaticCorrectionDiffusesTheNonHydrostaticPartAsADensityDifference) {
   const TaitEquationOfState eos(kRho0, 7.0, kC0);
-  const double dz = 0.01, rho_a = hydrostatic_density(eos, 0.1), rho_b = hydrostatic_density(eos, 0.1 + dz);
+  const double dz = 0.01, rho_a = hydrostatic_density(0.1), rho_b = hydrostatic_density(0.1 + dz);
   const double rho_b1 = rho_b + 0.05;   // one small excess on b, linear in the equation of state
   const DeltaSph d = corrected_delta();
   const double excess = d.difference(rho_a, rho_b1, eos.pressure_pa(rho_a), eos.pressure_pa(rho_b1), dz);

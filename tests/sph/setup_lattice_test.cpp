@@ -5,6 +5,7 @@
 #include "sph/setup/hydrostatic_density.hpp"
 #include "sph/setup/polygon_geometry.hpp"
 #include "setup_test_scenes.hpp"
+#include "tait_column.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,20 +74,9 @@ TEST(SetupLattice, HydrostaticDensityIsTheTaitColumnAtRest) {
   const double g = s.physics.gravity_m_s2;
   // Independent evaluation: c0 = 10 sqrt(g 0.325), B = c0^2 rho0 / 7, and the column at rest
   // integrated numerically, dp/dd = rho(p) g with rho(p) = rho0 (1 + p/B)^(1/7) (RK4, 1 mm steps).
-  const double c0 = 10.0 * std::sqrt(9.81 * 0.325);
-  const double B = c0 * c0 * 1000.0 / 7.0;
-  const auto rho_of = [&](double pp) { return 1000.0 * std::pow(1.0 + pp / B, 1.0 / 7.0); };
-  const auto column_pressure = [&](double depth) {
-    const int n = static_cast<int>(std::ceil(depth / 1e-3));
-    const double dd = depth / n;
-    double pp = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double k1 = 9.81 * rho_of(pp), k2 = 9.81 * rho_of(pp + 0.5 * dd * k1);
-      const double k3 = 9.81 * rho_of(pp + 0.5 * dd * k2), k4 = 9.81 * rho_of(pp + dd * k3);
-      pp += dd / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
-    return pp;
-  };
+  const test::TaitColumn column = test::tait_column_for(10.0 * std::sqrt(9.81 * 0.325));
+  const auto rho_of = [&](double pp) { return column.density_kg_m3(pp); };
+  const auto column_pressure = [&](double depth) { return column.pressure_by_rk4_pa(depth, 1e-3); };
   bool checked_bottom = false;
   for (const auto& p : s.particles) {
     if (p.role != ParticleRole::fluid) continue;
