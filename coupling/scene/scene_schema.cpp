@@ -142,8 +142,8 @@ Section<sph::PhysicsConfig> physics_section() {
           .real("delta", &sph::DensityTreatment::delta, "", 0.1, Bounds::closed(0.0, 1.0),
                 "diffusion coefficient", {"delta_sph"})
           .flag("hydrostatic_correction", &sph::DensityTreatment::hydrostatic_correction, false,
-                "diffuse only the non-hydrostatic density, rho_b - rho_a - (rho0 g/c0^2)(z_a - z_b) "
-                "(Fourtakas et al. 2019)", {"delta_sph"});
+                "diffuse only the non-hydrostatic part of the density difference, "
+                "[p_b - p_a - (rho_a + rho_b)/2 g (z_a - z_b)] / c0^2 (after Fourtakas et al. 2019)", {"delta_sph"});
   auto time =
       Section<sph::TimeIntegration>("time_integrator",
                                     "Time stepping with variable dt after Monaghan & Kos (1999).")
