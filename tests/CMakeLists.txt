@@ -46,6 +46,12 @@ add_test(NAME HybridInletStudy.AnalysisRecoversASyntheticWave
                  --flume $<TARGET_FILE:flume>)
 set_tests_properties(HybridInletStudy.AnalysisRecoversASyntheticWave PROPERTIES TIMEOUT 120)
 
+# The density-drift reader's kernels (normalised, F their derivative) and its band ratio on a synthetic
+# snapshot whose densities are the kernel sum / 1.02 (docs/physics.md, Adami walls, "Level under waves").
+add_test(NAME DensityDrift.KernelsAndBandRatioSelfTest
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/density_drift.py --self-check)
+set_tests_properties(DensityDrift.KernelsAndBandRatioSelfTest PROPERTIES TIMEOUT 120)
+
 # libFuzzer targets for the scene and model-description parsers (clang only; docs/robustness.md).
 option(COFLUME_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(COFLUME_FUZZ)

@@ -183,6 +183,11 @@ Section<sph::PhysicsConfig> physics_section() {
                 "density is the fluid's extrapolated to them); false: between fluid particles only, which held the "
                 "stability suite's overtopping jet with mdbc_walls but not the LNEC case (docs/stability.md)",
                 {"adami_walls", "mdbc_walls"})
+          .text("continuity_velocity", &sph::WallModel::continuity_velocity, "mirrored",
+                "the boundary particles' velocity in the fluid's continuity sum: mirrored (the slip's, as in "
+                "the momentum sum); wall (the wall's own motion), with which the density follows the kernel "
+                "sum of the positions near a wall (docs/physics.md, \"Level under waves\")",
+                {"adami_walls", "mdbc_walls"})
           .real("guard_speed_coef", &sph::WallModel::guard_speed_coef, "", 0.25, Bounds::closed(0.0, 1.0),
                 "the approach speed, in units of c0, that the walls' short-range guard stops (a repulsion from "
                 "each boundary particle within 0.75 d0 of energy (guard_speed_coef c0)^2 / 2): it keeps a jet "
@@ -212,6 +217,9 @@ Section<sph::PhysicsConfig> physics_section() {
             if (w.slip != "no_slip" && w.slip != "free_slip")
               ctx.fail(n["slip"], join_path(path, "slip"),
                        "expected 'no_slip' or 'free_slip', got '" + w.slip + "'");
+            if (w.continuity_velocity != "mirrored" && w.continuity_velocity != "wall")
+              ctx.fail(n["continuity_velocity"], join_path(path, "continuity_velocity"),
+                       "expected 'mirrored' or 'wall', got '" + w.continuity_velocity + "'");
           });
   auto xsph = Section<sph::XsphChoice>("xsph", "XSPH velocity correction (Monaghan 1994); off in the seed.")
                   .flag("enabled", &sph::XsphChoice::enabled, false, "apply XSPH to positions")

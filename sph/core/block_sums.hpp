@@ -14,6 +14,7 @@
 // them as 512-bit code, not call an out-of-line copy built for AVX2.
 
 #include "sph/core/lanes.hpp"
+#include "sph/fluid_setup.hpp"
 #include "sph/core/pair_sums.hpp"
 #include "sph/physics/artificial_viscosity.hpp"
 #include "sph/physics/delta_sph.hpp"
@@ -58,13 +59,22 @@ struct DensityBlockSums {
   V mxx{}, mxz{}, mzz{};                      // the gradient correction's M (gradient_correction.hpp)
 };
 
+// What the continuity sum of a boundary range takes for the neighbour's velocity with kWallVelocity
+// (walls.continuity_velocity: wall, sph/physics/adami_walls.hpp): the wall's own motion, (u_p, 0) for
+// paddle particles and 0 for fixed walls, instead of the state the wall pass imposed.
+struct WallMotion {
+  const ParticleRole* role = nullptr;
+  double paddle_u_m_s = 0.0;
+};
+
 // Continuity (seed eq. 9): drho_a/dt = sum_b m_b (u_a - u_b) . grad_a W_ab; optional velocity
 // gradient for SPS, delta-SPH diffusion and the kernel gradient correction's matrix
 // M_a = sum_b V_b (-F) r_ab r_ab^T (kCorrection). Adds the pairs (a, j), j in [b, e), to s.
-template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = false>
+template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = false, bool kWallVelocity = false>
 [[gnu::always_inline]] inline void add_density_range(const K& kernel, const PairFields& f, const GathererBlock<V>& a,
                               std::uint32_t b, std::uint32_t e, double support2,
-                              const DeltaSph& delta, DensityBlockSums<V>& s) {
+                              const DeltaSph& delta, DensityBlockSums<V>& s,
+                              const WallMotion& wall = {}) {
   const V min_r = splat_of<V>(kernel.min_r_m());
   for (std::uint32_t j = b; j < e; ++j) {
     const V dx = narrow_to<V>(a.x - f.x[j]), dz = narrow_to<V>(a.z - f.z[j]);
@@ -89,7 +99,12 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
     const V F = select(in, kernel.grad_factor_at(r, inv * rho_b), V{});
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];
     const V mF = m * F;
-    s.drho += mF * (dux * dx + duz * dz);
+    if constexpr (kWallVelocity) {
+      const double u_wall = wall.role[j] == ParticleRole::paddle ? wall.paddle_u_m_s : 0.0;
+      s.drho += mF * ((a.u - u_wall) * dx + a.w * dz);
+    } else {
+      s.drho += mF * (dux * dx + duz * dz);
+    }
     if constexpr (kDelta) s.drho += delta.rate_with(a.rho, splat_of<V>(rho_b), a.p, splat_of<V>(f.p[j]), dz, r2, F,
                                                      m * (inv_s * r));
     if constexpr (kGradient || kCorrection) {

@@ -86,6 +86,8 @@ FluidState::FluidState(FluidSetup s)
                                    model.eos.gamma, phys.gravity_m_s2};
     model.adami_walls->guard_range_m = AdamiWalls::kGuardRangeInD0 * d0_m;
     model.adami_walls->delta_sph_across_wall = phys.walls.delta_sph_across_wall;
+    model.adami_walls->continuity_at_wall_velocity =
+        AdamiWalls::parse_continuity_velocity(phys.walls.continuity_velocity);
     model.adami_walls->guard_energy_m2_s2 = AdamiWalls::guard_energy_of(phys.walls.guard_speed_coef, c0);
     if (phys.walls.name == MdbcWalls::kName) model.mdbc_walls = MdbcWalls::from_setup(setup);
   } else {

@@ -62,13 +62,17 @@ struct PassContext {
   bool boundary_in_sums;      // the boundary particles take part in the sums (RateModel::boundary_in_sums)
   bool boundary_continuity;   // and gather a continuity sum of their own (dynamic boundaries)
   bool boundary_in_delta;     // and take part in delta-SPH's diffusion (Adami walls, mDBC; walls.delta_sph_across_wall)
+  bool continuity_at_wall_velocity;   // the continuity sum takes them at the wall's motion (walls.continuity_velocity)
+  WallMotion wall_motion;             // which is this
 
   PassContext(const RateModel& model, const K& k, const NeighbourLists& lists, ParticleStore& p)
       : m(model), kernel(k), f(pair_fields(p)), ps(p), fs(lists.fluid->start.data()),
         bs(lists.boundary->start.data()), support(k.support_m()),
         support2(k.support_m() * k.support_m()), boundary_in_sums(model.boundary_in_sums()),
         boundary_continuity(model.dynamic_boundary.has_value()),
-        boundary_in_delta(model.adami_walls && model.adami_walls->delta_sph_across_wall) {}
+        boundary_in_delta(model.adami_walls && model.adami_walls->delta_sph_across_wall),
+        continuity_at_wall_velocity(model.adami_walls && model.adami_walls->continuity_at_wall_velocity),
+        wall_motion{p.role.data(), model.adami_walls ? model.adami_walls->paddle_u_m_s : 0.0} {}
 };
 
 // Density pass, one gatherer column: continuity for fluid (and dynamic boundary) particles; SPS
@@ -104,12 +108,17 @@ template <class V, class K, bool kSps, bool kDelta, bool kCorrection>
       // is kept; fluid alone would diffuse it flat); dynamic boundaries' densities are their own.
       boundary.visit_band(f.z, z_lo - support, z_hi + support,
                           [&](std::uint32_t b, std::uint32_t e) {
-                            if (c.boundary_in_delta)
-                              add_density_range<K, kSps, kDelta, V, kCorrection>(c.kernel, f, a, b, e,
-                                                                                support2, delta, sum);
-                            else
-                              add_density_range<K, kSps, false, V, kCorrection>(c.kernel, f, a, b, e,
-                                                                               support2, delta, sum);
+                            const auto add = [&]<bool kDeltaHere, bool kWall>() {
+                              add_density_range<K, kSps, kDeltaHere, V, kCorrection, kWall>(
+                                  c.kernel, f, a, b, e, support2, delta, sum, c.wall_motion);
+                            };
+                            if (c.boundary_in_delta) {
+                              if (c.continuity_at_wall_velocity) add.template operator()<kDelta, true>();
+                              else add.template operator()<kDelta, false>();
+                            } else {
+                              if (c.continuity_at_wall_velocity) add.template operator()<false, true>();
+                              else add.template operator()<false, false>();
+                            }
                           });
     }
     for (std::uint32_t k = 0; k < n; ++k) {

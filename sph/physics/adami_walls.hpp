@@ -19,6 +19,14 @@
 // set_boundary_state in sph/core/adami_wall_pass.hpp), negative above the water.
 // A boundary particle with no fluid in its support takes p = 0, rho = rho0 and u = v_w.
 //
+// Continuity at the wall (walls.continuity_velocity): by default the fluid's continuity sum takes
+// u_w as well, so that the density of a particle moving towards the wall rises as if the mirrored
+// fluid came to meet it. Then drho_a/dt is no longer the rate of the kernel sum of the positions,
+// sum_b m_b W_ab (the boundary particles move at v_w, not u_w): near a wall the density and the
+// particles' spacing drift apart under oscillating flow. With `wall` the sum takes v_w, and
+// drho_a/dt - d/dt sum_b m_b W_ab is delta-SPH's term alone (measured under waves: docs/physics.md,
+// "Level under waves"). The momentum and viscous sums keep u_w (the slip) either way.
+//
 // Guard: pressure alone does not keep every particle out of the wall. The pair force of a kernel
 // whose gradient vanishes at r = 0 weakens as a particle closes on a boundary particle, and in a thin
 // jet or sheet along a wall (p ~ 0) nothing pushes it back: measured, a run-up jet particle slid into
@@ -64,6 +72,9 @@ struct AdamiWalls {
   double guard_energy_m2_s2 = 0.0;    // e = (walls.guard_speed_coef c0)^2 / 2 (guard_energy_of)
   // delta-SPH's diffusion between fluid and boundary particles (walls.delta_sph_across_wall).
   bool delta_sph_across_wall = true;
+  // The continuity sum takes the boundary particles at the wall's own velocity (v_w) instead of u_w
+  // (walls.continuity_velocity: wall; see "Continuity at the wall" above).
+  bool continuity_at_wall_velocity = false;
 
   static constexpr double kGuardRangeInD0 = 0.75;
 
@@ -71,6 +82,13 @@ struct AdamiWalls {
   static double guard_energy_of(double speed_coef, double c0_m_s) {
     const double stop_speed = speed_coef * c0_m_s;
     return 0.5 * stop_speed * stop_speed;
+  }
+
+  // walls.continuity_velocity: true for "wall", false for "mirrored".
+  static bool parse_continuity_velocity(const std::string& name) {
+    if (name == "wall") return true;
+    if (name == "mirrored") return false;
+    throw std::invalid_argument("walls.continuity_velocity: expected 'mirrored' or 'wall', got '" + name + "'");
   }
 
   static WallSlip parse_slip(const std::string& name) {

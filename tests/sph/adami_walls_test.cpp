@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace coflume::sph {
@@ -327,6 +328,53 @@ TEST(AdamiWalls, DeltaSphAcrossTheWallMovesNoVolumeOutOfTheColumnAtRest) {
                 kernel, solver_rate * to_mm_per_10s, constant_slope_rate * to_mm_per_10s, largest_drho);
     EXPECT_GT(constant_slope_rate * to_mm_per_10s, 0.1);   // the oracle sees the leak: the check can fail
     EXPECT_LT(std::abs(solver_rate), 3e-2 * constant_slope_rate);
+  }
+}
+
+// walls.continuity_velocity (sph/physics/adami_walls.hpp, "Continuity at the wall"): with `wall` the
+// continuity sum is the exact rate of the kernel sum of the positions, d/dt sum_b m_b W_ab =
+// sum_b m_b (v_a - v_b) . grad_a W_ab with every particle at its true velocity (the boundary
+// particles at the wall's: 0 on the fixed walls, the paddle's on the paddle). Oracle: that sum by
+// brute force over all pairs, for a flow with velocity normal and tangential to every wall and the
+// paddle moving. Its drho is stored as float: agreement to 1e-6 of the largest |drho|. With the
+// default `mirrored` the particles within reach of a wall differ from it by the mirrored velocity's
+// share (the check must be able to fail: at least 10 % of the largest |drho| somewhere).
+TEST(AdamiWalls, WallVelocityContinuityIsTheRateOfTheKernelSumOfPositions) {
+  for (const char* choice : {"wall", "mirrored"}) {
+    PhysicsConfig physics = adami_physics(1);
+    physics.density.name = "continuity";   // no delta-SPH: drho is the continuity sum alone
+    physics.walls.continuity_velocity = choice;
+    FluidState s(paddle_tank_setup(physics));
+    ParticleStore& ps = s.particles;
+    const std::size_t nf = ps.fluid_count, n = ps.size;
+    for (std::size_t i = 0; i < nf; ++i) {
+      ps.u[i] = 0.3 * std::sin(7.0 * ps.x[i]) + 0.1;
+      ps.w[i] = -0.2 * std::cos(5.0 * ps.x[i]) * (1.0 + ps.z[i]);
+    }
+    const double paddle_u = 0.15;
+    s.place_paddle(PaddleMotion{0.0, paddle_u}, 0.0);
+    s.evaluate_rates_now();
+    const double support = 2.0 * s.model.h_m;
+    double largest = 0.0, worst = 0.0;
+    std::vector<double> oracle(nf, 0.0);
+    for (std::size_t a = 0; a < nf; ++a) {
+      for (std::size_t b = 0; b < n; ++b) {
+        if (b == a) continue;
+        const double dx = ps.x[a] - ps.x[b], dz = ps.z[a] - ps.z[b], r2 = dx * dx + dz * dz;
+        if (!(r2 < support * support)) continue;
+        const double f = std::visit([&](const auto& k) { return k.grad_factor(r2); }, s.model.kernel);
+        const double ub = b < nf ? ps.u[b] : (ps.role[b] == ParticleRole::paddle ? paddle_u : 0.0);
+        const double wb = b < nf ? ps.w[b] : 0.0;
+        oracle[a] += ps.mass[b] * f * ((ps.u[a] - ub) * dx + (ps.w[a] - wb) * dz);
+      }
+      largest = std::max(largest, std::abs(oracle[a]));
+    }
+    for (std::size_t a = 0; a < nf; ++a) worst = std::max(worst, std::abs(ps.drho[a] - oracle[a]));
+    std::printf("[continuity_velocity %s] largest |drho - kernel-sum rate| = %.2e of the largest |drho| %.3f\n",
+                choice, worst / largest, largest);
+    ASSERT_GT(largest, 1.0);
+    if (std::string(choice) == "wall") EXPECT_LT(worst, 1e-6 * largest);
+    else EXPECT_GT(worst, 0.1 * largest);
   }
 }
 
