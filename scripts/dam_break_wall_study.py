@@ -364,9 +364,11 @@ def main():
             if m["plateau_p_star"] is None:
                 continue
             imp = "none" if m["impact_t_star"] is None else f"{m['impact_t_star']:.2f}"
+            # A run that stopped inside the window has no second half (and a plateau of what it reached).
+            half_means = " / ".join("-" if v is None else f"{v:.3f}"
+                                    for v in (m["first_half_p_star"], m["second_half_p_star"]))
             rows_2d.append([f"{lo}-{hi}", d0, imp, f"{m['first_peak_p_star']:.3f}",
-                            f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)",
-                            f"{m['first_half_p_star']:.3f} / {m['second_half_p_star']:.3f}"])
+                            f"{m['plateau_p_star']:.3f} ({100 * m['plateau_error']:+.1f} %)", half_means])
     print_table(["sensor line z [m]", "d0 [mm]", "p* = 0.1 at t*", f"largest before {PLATEAU[0]}",
                  f"mean {PLATEAU[0]}-{PLATEAU[1]} (error)",
                  f"mean {PLATEAU[0]}-{half:g} / {half:g}-{PLATEAU[1]}"], rows_2d)
