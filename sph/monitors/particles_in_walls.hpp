@@ -1,6 +1,7 @@
 #pragma once
 // Fluid particles behind a wall: on the wrong side of the nearest boundary particle's normal (the
-// nearest within the kernel support 2h). Shared by Fluid::diagnostics() and the in_walls monitor,
+// nearest within the kernel support 2h) and within one wall spacing of it along the wall (beyond
+// that a particle has gone past the wall's free end, not into it). Shared by Fluid::diagnostics() and the in_walls monitor,
 // whose report names the deepest of them.
 
 #include <cstddef>

@@ -179,6 +179,35 @@ TEST(MonitorTrip, ParticleBehindTheFloorTrips) {
   EXPECT_EQ(r.worst.id, 0u);
 }
 
+// A particle just outside the right side wall's line counts as in the wall only within the wall's
+// extent: beside it (z = 0.25 m, under the wall's top at 0.3 m) it is; 1.5 d0 above the wall's free
+// end it has gone over the top (a jet leaving the tank), which the normal of the wall's last boundary
+// particle alone would call behind the line.
+TEST(MonitorTrip, AParticleOverAWallsFreeEndIsNotInTheWall) {
+  MonitorConfig m;
+  const FluidSetup setup = small_dam_break(m);
+  Fluid fluid(setup);
+  const std::vector<std::uint8_t> built = fluid.save_state();
+  const std::size_t n = fluid.particles().size;
+  double wall_x = -1e9, wall_top = -1e9;
+  const ParticleView v = fluid.particles();
+  for (std::size_t k = 0; k < v.size; ++k) {
+    if (v.role[k] == ParticleRole::fluid) continue;
+    wall_x = std::max(wall_x, v.x[k]);
+    wall_top = std::max(wall_top, v.z[k]);
+  }
+  ASSERT_GT(wall_top, 0.25);
+  std::size_t fluid_index = 0;
+  while (v.role[fluid_index] != ParticleRole::fluid) ++fluid_index;
+  for (const double z : {0.25, wall_top + 1.5 * kD0_m}) {
+    std::vector<std::uint8_t> bytes = built;
+    poke(bytes, n, 0, fluid_index, wall_x + 0.2 * kD0_m);
+    poke(bytes, n, 1, fluid_index, z);
+    fluid.restore_state(bytes);
+    EXPECT_EQ(fluid.diagnostics().particles_in_walls, z < wall_top ? 1 : 0) << "z = " << z;
+  }
+}
+
 // With several particles behind a wall the report names the deepest, how far it is behind and which
 // wall: one fluid particle is put 0.1 d0 under the floor line and another 0.3 d0.
 TEST(MonitorTrip, ParticlesBehindTheFloorAreReportedByTheDeepest) {
