@@ -13,15 +13,6 @@
 
 namespace coflume::sph {
 
-// The horizontal velocity of boundary particle j's wall: the paddle's, or 0 for a fixed wall (no
-// wall moves vertically).
-inline double wall_velocity_x(const AdamiWalls& walls, const ParticleStore& ps, std::uint32_t j) {
-  return ps.role[j] == ParticleRole::paddle ? walls.paddle_u_m_s : 0.0;
-}
-// Its horizontal acceleration likewise.
-inline double wall_acceleration_x(const AdamiWalls& walls, const ParticleStore& ps, std::uint32_t j) {
-  return ps.role[j] == ParticleRole::paddle ? walls.paddle_a_m_s2 : 0.0;
-}
 
 // Writes boundary particle j's state: the pressure p_fluid the fluid extrapolates to it (ps.p, what
 // delta-SPH's hydrostatic correction compares with the fluid's, sph/physics/delta_sph.hpp), the
@@ -52,8 +43,8 @@ void adami_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& 
   const std::uint32_t* bs = lists.boundary->start.data();
   const double support2 = kernel.support_m() * kernel.support_m(), g = walls.gravity_m_s2;
   for_each_particle_by_cell(*lists.split, grid, bs, [&](int col, int row, std::uint32_t j) {
-    const double vx = wall_velocity_x(walls, ps, j);
-    const double ax = wall_acceleration_x(walls, ps, j);
+    const double vx = walls.wall_velocity_x(ps.role[j]);
+    const double ax = walls.wall_acceleration_x(ps.role[j]);
     const double xw = ps.x[j], zw = ps.z[j];
     double sum_w = 0.0, sum_pw = 0.0, sum_u = 0.0, sum_v = 0.0;
     for_each_neighbour_range(grid, fs, col, row, [&](std::uint32_t b, std::uint32_t e, int) {

@@ -14,8 +14,8 @@
 // them as 512-bit code, not call an out-of-line copy built for AVX2.
 
 #include "sph/core/lanes.hpp"
-#include "sph/fluid_setup.hpp"
 #include "sph/core/pair_sums.hpp"
+#include "sph/physics/adami_walls.hpp"
 #include "sph/physics/artificial_viscosity.hpp"
 #include "sph/physics/delta_sph.hpp"
 #include "sph/physics/laminar_viscosity.hpp"
@@ -60,11 +60,11 @@ struct DensityBlockSums {
 };
 
 // What the continuity sum of a boundary range takes for the neighbour's velocity with kWallVelocity
-// (walls.continuity_velocity: wall, sph/physics/adami_walls.hpp): the wall's own motion, (u_p, 0) for
-// paddle particles and 0 for fixed walls, instead of the state the wall pass imposed.
+// (walls.continuity_velocity: wall): the wall's own motion, AdamiWalls::wall_velocity_x of the
+// particle's role (sph/physics/adami_walls.hpp), instead of the state the wall pass imposed.
 struct WallMotion {
   const ParticleRole* role = nullptr;
-  double paddle_u_m_s = 0.0;
+  const AdamiWalls* walls = nullptr;
 };
 
 // Continuity (seed eq. 9): drho_a/dt = sum_b m_b (u_a - u_b) . grad_a W_ab; optional velocity
@@ -100,8 +100,7 @@ template <class K, bool kGradient, bool kDelta, class V, bool kCorrection = fals
     const V dux = a.u - f.u[j], duz = a.w - f.w[j];
     const V mF = m * F;
     if constexpr (kWallVelocity) {
-      const double u_wall = wall.role[j] == ParticleRole::paddle ? wall.paddle_u_m_s : 0.0;
-      s.drho += mF * ((a.u - u_wall) * dx + a.w * dz);
+      s.drho += mF * ((a.u - wall.walls->wall_velocity_x(wall.role[j])) * dx + a.w * dz);
     } else {
       s.drho += mF * (dux * dx + duz * dz);
     }

@@ -33,10 +33,10 @@ void mdbc_wall_pass(const RateModel& m, const K& kernel, const NeighbourLists& l
         sums.add(ps.mass[k], ps.rho[k], ps.p[k], ps.u[k], ps.w[k], dx, dz, kernel.w(r2), dx * f, dz * f);
       }
     });
-    const double ax = wall_acceleration_x(walls, ps, j);
+    const double ax = walls.wall_acceleration_x(ps.role[j]);
     const MdbcWalls::State b =
         MdbcWalls::boundary_state(sums, -ox, -oz, -ax, -walls.gravity_m_s2, kernel.support_m(), m.eos, walls);
-    set_boundary_state(walls, j, b.p_pa, b.p_pa, b.rho_kg_m3, sums.a(0, 0), sums.u, sums.w, wall_velocity_x(walls, ps, j),
+    set_boundary_state(walls, j, b.p_pa, b.p_pa, b.rho_kg_m3, sums.a(0, 0), sums.u, sums.w, walls.wall_velocity_x(ps.role[j]),
                        ps);
   });
 }

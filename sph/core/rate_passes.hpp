@@ -72,7 +72,7 @@ struct PassContext {
         boundary_continuity(model.dynamic_boundary.has_value()),
         boundary_in_delta(model.adami_walls && model.adami_walls->delta_sph_across_wall),
         continuity_at_wall_velocity(model.adami_walls && model.adami_walls->continuity_at_wall_velocity),
-        wall_motion{p.role.data(), model.adami_walls ? model.adami_walls->paddle_u_m_s : 0.0} {}
+        wall_motion{p.role.data(), model.adami_walls ? &*model.adami_walls : nullptr} {}
 };
 
 // Density pass, one gatherer column: continuity for fluid (and dynamic boundary) particles; SPS

@@ -46,6 +46,8 @@
 // in front); the builder lays at least as many layers as a fluid particle on the wall line reaches
 // (layers_to_fill_support: 3 for h_coef 0.92, 4 for 1.3). The pass that fills the state: adami_wall_pass (sph/core/adami_wall_pass.hpp).
 
+#include "sph/fluid_setup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -77,6 +79,11 @@ struct AdamiWalls {
   bool continuity_at_wall_velocity = false;
 
   static constexpr double kGuardRangeInD0 = 0.75;
+
+  // The horizontal velocity of a boundary particle's wall: the paddle's, or 0 for a fixed wall (no
+  // wall moves vertically). Its horizontal acceleration likewise.
+  double wall_velocity_x(ParticleRole role) const { return role == ParticleRole::paddle ? paddle_u_m_s : 0.0; }
+  double wall_acceleration_x(ParticleRole role) const { return role == ParticleRole::paddle ? paddle_a_m_s2 : 0.0; }
 
   // The guard's energy e = (s c0)^2 / 2 that stops a particle arriving at s c0 (walls.guard_speed_coef).
   static double guard_energy_of(double speed_coef, double c0_m_s) {
