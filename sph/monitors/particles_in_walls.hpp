@@ -1,8 +1,9 @@
 #pragma once
 // Fluid particles behind a wall: on the wrong side of the nearest boundary particle's normal (the
-// nearest within the kernel support 2h) and within one wall spacing of it along the wall (beyond
-// that a particle has gone past the wall's free end, not into it). Shared by Fluid::diagnostics() and the in_walls monitor,
-// whose report names the deepest of them.
+// nearest within the kernel support 2h), within one wall spacing of it along the wall, and not beyond
+// it when it is the last particle of a wall's free end (there a particle has gone over the end, not
+// into the wall). Shared by Fluid::diagnostics() and the in_walls monitor, whose report names the
+// deepest of them.
 
 #include <cstddef>
 #include <cstdint>

@@ -180,9 +180,10 @@ TEST(MonitorTrip, ParticleBehindTheFloorTrips) {
 }
 
 // A particle just outside the right side wall's line counts as in the wall only within the wall's
-// extent: beside it (z = 0.25 m, under the wall's top at 0.3 m) it is; 1.5 d0 above the wall's free
-// end it has gone over the top (a jet leaving the tank), which the normal of the wall's last boundary
-// particle alone would call behind the line.
+// extent: beside it (z = 0.25 m, under the wall's top at 0.3 m) it is; above the wall's free end,
+// 0.3, 0.85 or 1.5 d0 over the last boundary particle, it has gone over the top (a jet leaving the
+// tank), which the normal of that particle alone would call behind the line. 0.3 d0 under the top
+// the wall goes on past the particle's nearest boundary particle: in the wall.
 TEST(MonitorTrip, AParticleOverAWallsFreeEndIsNotInTheWall) {
   MonitorConfig m;
   const FluidSetup setup = small_dam_break(m);
@@ -199,7 +200,8 @@ TEST(MonitorTrip, AParticleOverAWallsFreeEndIsNotInTheWall) {
   ASSERT_GT(wall_top, 0.25);
   std::size_t fluid_index = 0;
   while (v.role[fluid_index] != ParticleRole::fluid) ++fluid_index;
-  for (const double z : {0.25, wall_top + 1.5 * kD0_m}) {
+  for (const double z : {0.25, wall_top - 0.3 * kD0_m, wall_top + 0.3 * kD0_m, wall_top + 0.85 * kD0_m,
+                         wall_top + 1.5 * kD0_m}) {
     std::vector<std::uint8_t> bytes = built;
     poke(bytes, n, 0, fluid_index, wall_x + 0.2 * kD0_m);
     poke(bytes, n, 1, fluid_index, z);
