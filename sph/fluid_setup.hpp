@@ -110,10 +110,10 @@ struct WallModel {
   // neighbours of the fluid (true, the default) or runs between fluid particles only (false).
   bool delta_sph_across_wall = true;
   // adami_walls and mdbc_walls only: the boundary particles' velocity in the fluid's continuity sum,
-  // "mirrored" (the velocity the slip imposes, as in the momentum sum; the default) or "wall" (the
-  // wall's own motion: zero, the paddle's for paddle particles), with which the fluid's density
-  // follows the kernel sum of the particles' positions (sph/physics/adami_walls.hpp).
-  std::string continuity_velocity = "mirrored";
+  // "wall" (the wall's own motion: zero, the paddle's for paddle particles; the default), with which
+  // the fluid's density follows the kernel sum of the particles' positions, or "mirrored" (the
+  // velocity the slip imposes, as in the momentum sum) (sph/physics/adami_walls.hpp).
+  std::string continuity_velocity = "wall";
   // adami_walls and mdbc_walls only: the approach speed, in units of c0, that the short-range guard
   // stops (its energy e = (guard_speed_coef c0)^2 / 2; sph/physics/adami_walls.hpp).
   double guard_speed_coef = 0.25;

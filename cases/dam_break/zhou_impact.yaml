@@ -1,5 +1,9 @@
 # Dam break on a wall (Buchner 2002; Colagrossi & Landrini 2003; Marrone et al. 2011): a column
 # H = 0.6 m high and 1.2 m wide in a tank 3.22 m long and 1.8 m high; pressure on the far wall. The
+# tank's walls here go up to 3.5 m: the free-slip run-up jet passes 1.8 m (at d0 = 6 mm 23 particles
+# above it at t = 1.25 s, the highest at 2.2 m), and a
+# particle thrown over a wall's top falls onto it from behind its line, where the in_walls monitor
+# stops the run (docs/dam_break_wall.md); below the jet's reach the extra height changes nothing. The
 # experiment's P1 and P2 (tests/data/dambreak_wall_pressure_buchner2002_P*.csv) sit at z = 0.16 m
 # and 0.584 m. Probes: p1 and p2 at those points on the wall line; p1_face_*/p2_face_* over the 9 mm
 # below each (a sensor face with its top at the stated height, as the TrixiParticles.jl validation
@@ -11,16 +15,16 @@
 # 0.1 with c0 = 20 sqrt(gH), as in Marrone et al.; to t sqrt(g/H) = 8.
 name: dam_break_zhou_impact
 description: >
-  H = 0.6 m column of width 2H in a 3.22 m x 1.8 m tank; pressure on the far wall at z = 0.16 m and
+  H = 0.6 m column of width 2H in a 3.22 m long tank (walls 3.5 m high); pressure on the far wall at z = 0.16 m and
   0.584 m (Buchner 2002) and the front position along the floor, to t sqrt(g/H) = 8.
 end_time_s: 1.98
 d0_m: 0.01
 still_water_level_m: 0.6
-domain: {x_min_m: -0.1, x_max_m: 3.32, z_min_m: -0.1, z_max_m: 2.5}
+domain: {x_min_m: -0.1, x_max_m: 3.32, z_min_m: -0.1, z_max_m: 3.6}
 geometry:
   walls:
     - name: tank
-      points_m: [[0.0, 1.8], [0.0, 0.0], [3.22, 0.0], [3.22, 1.8]]
+      points_m: [[0.0, 3.5], [0.0, 0.0], [3.22, 0.0], [3.22, 3.5]]   # the run-up jet passes 1.8 m (see above)
   fills:
     - name: column
       polygon_m: [[0.0, 0.0], [1.2, 0.0], [1.2, 0.6], [0.0, 0.6]]

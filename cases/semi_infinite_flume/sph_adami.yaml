@@ -7,4 +7,6 @@ physics:
   monitors: {max_particles_in_walls: 0}
   # Measured (README): incident height 0.057-0.062 m against 0.10 m, the paddle's mean up to 1.28
   # strokes: neither target met.
-  walls: {name: adami_walls}
+  # continuity_velocity: mirrored: README's figures were measured with it (the default before
+  # 2026-12-25); `wall`, the default now, holds the level under waves (docs/physics.md, "Level under waves").
+  walls: {name: adami_walls, continuity_velocity: mirrored}

@@ -1,7 +1,7 @@
 # Still water with Adami walls (free slip) and both corrections (kernel gradient correction, delta-SPH
 # with its hydrostatic correction): the tank of scene.yaml, 5 s. docs/physics.md, "Validation":
-# at 5 s the floor sensor (z = 0, the wall's pressure) reads 0.53 % of rho0 g H below rho0 g (H - z),
-# z = 0.05 m 0.45 % below, mid depth 0.07 % below (cases/still_water/README.md).
+# at 5 s the floor sensor (z = 0, the wall's pressure) reads 0.60 % of rho0 g H above rho0 g (H - z),
+# z = 0.05 m 0.23 % above, mid depth 0.18 % below (cases/still_water/README.md).
 name: still_water_adami_corrected
 description: >
   A 1 m long tank filled to 0.2 m, Adami walls, kernel gradient correction and hydrostatic delta-SPH;

@@ -3,4 +3,6 @@
 base: base.yaml
 name: wave_decay_mdbc
 physics:
-  walls: {name: mdbc_walls, slip: free_slip}
+  # continuity_velocity: mirrored: the README's figures were measured with it (the default before
+  # 2026-12-25); `wall`, the default now, holds the level under waves (docs/physics.md, "Level under waves").
+  walls: {name: mdbc_walls, slip: free_slip, continuity_velocity: mirrored}

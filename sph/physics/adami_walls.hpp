@@ -19,13 +19,13 @@
 // set_boundary_state in sph/core/adami_wall_pass.hpp), negative above the water.
 // A boundary particle with no fluid in its support takes p = 0, rho = rho0 and u = v_w.
 //
-// Continuity at the wall (walls.continuity_velocity): by default the fluid's continuity sum takes
-// u_w as well, so that the density of a particle moving towards the wall rises as if the mirrored
-// fluid came to meet it. Then drho_a/dt is no longer the rate of the kernel sum of the positions,
-// sum_b m_b W_ab (the boundary particles move at v_w, not u_w): near a wall the density and the
-// particles' spacing drift apart under oscillating flow. With `wall` the sum takes v_w, and
-// drho_a/dt - d/dt sum_b m_b W_ab is delta-SPH's term alone (measured under waves: docs/physics.md,
-// "Level under waves"). The momentum and viscous sums keep u_w (the slip) either way.
+// Continuity at the wall (walls.continuity_velocity): by default (`wall`) the fluid's continuity sum
+// takes the boundary particles at the wall's own velocity v_w, the velocity they move with, so that
+// drho_a/dt - d/dt sum_b m_b W_ab is delta-SPH's term alone. With `mirrored` it takes u_w, so that
+// the density of a particle moving towards the wall rises as if the mirrored fluid came to meet it;
+// then drho_a/dt is no longer the rate of the kernel sum of the positions, and under oscillating flow
+// the particles near a wall pack closer than their density says (measured under waves:
+// docs/physics.md, "Level under waves"). The momentum and viscous sums keep u_w (the slip) either way.
 //
 // Guard: pressure alone does not keep every particle out of the wall. The pair force of a kernel
 // whose gradient vanishes at r = 0 weakens as a particle closes on a boundary particle, and in a thin
