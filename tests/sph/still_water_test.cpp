@@ -221,10 +221,11 @@ TEST(StillWater, RepulsiveWallsWithPressureTermAndCorrectionsPressureWithin2Perc
 }
 
 // Adami walls (free slip) with both corrections on the builder's tank: the 2 % target and the
-// hydrostatic checks. Measured 1.83 % at 2 s, 0.80 % at 5 s. The hydrostatic correction's form
-// decides it: with the constant slope rho0 g / c0^2 instead of the pressure form of
-// DeltaSph::difference this tank read 2.11 %, the Tait curvature leaking through the floor
-// (docs/physics.md, Adami walls).
+// hydrostatic checks. Measured 0.91 % at 2 s with the walls' default continuity at the wall's
+// velocity (1.83 % with walls.continuity_velocity: mirrored). The hydrostatic correction's form
+// matters too: with the constant slope rho0 g / c0^2 instead of the pressure form of
+// DeltaSph::difference this tank read 2.11 % (with mirrored), the Tait curvature leaking through
+// the floor (docs/physics.md, Adami walls).
 TEST(StillWater, AdamiWallsWithCorrectionsPressureWithin2Percent) {
   PhysicsConfig physics = still_water_physics("adami_walls", Corrections{true, true});
   const StillWaterResult r = run_still_water_built(physics, 2.0, "adami_walls +kgc +hydrostatic");
