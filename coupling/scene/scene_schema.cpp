@@ -186,8 +186,8 @@ Section<sph::PhysicsConfig> physics_section() {
           .text("continuity_velocity", &sph::WallModel::continuity_velocity, "wall",
                 "the boundary particles' velocity in the fluid's continuity sum: wall (the wall's own motion: "
                 "zero, the paddle's on the paddle), with which the density follows the kernel sum of the "
-                "positions near a wall, so a wave train does not pack the particles tighter than their density "
-                "says; mirrored (the slip's, as in the momentum sum) (docs/physics.md, \"Level under waves\")",
+                "positions near a wall; mirrored (the slip's, as in the momentum sum) (docs/physics.md, Adami "
+                "walls, and \"Level under waves\")",
                 {"adami_walls", "mdbc_walls"})
           .real("guard_speed_coef", &sph::WallModel::guard_speed_coef, "", 0.25, Bounds::closed(0.0, 1.0),
                 "the approach speed, in units of c0, that the walls' short-range guard stops (a repulsion from "
