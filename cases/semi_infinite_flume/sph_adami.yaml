@@ -7,6 +7,6 @@ physics:
   monitors: {max_particles_in_walls: 0}
   # Measured (README): incident height 0.057-0.062 m against 0.10 m, the paddle's mean up to 1.28
   # strokes: neither target met.
-  # continuity_velocity: mirrored: README's figures were measured with it (the default before
-  # 2026-12-25); `wall`, the default now, holds the level under waves (docs/physics.md, "Level under waves").
+  # continuity_velocity: mirrored: the README's figures were measured with it; the default `wall`
+  # (docs/physics.md, Adami walls, "Level under waves") has not been run in this scene.
   walls: {name: adami_walls, continuity_velocity: mirrored}

@@ -11,7 +11,7 @@ description: >
   Adami walls, Wendland C2 at h_coef 1.6, generation ramp over 20 periods.
 physics:
   kernel: {name: wendland_c2, h_coef: 1.6, gradient_correction: false}
-  # continuity_velocity: mirrored: README's figures were measured with it (the default before
-  # 2026-12-25); `wall`, the default now, holds the level under waves (docs/physics.md, "Level under waves").
+  # continuity_velocity: mirrored: the README's figures were measured with it; the default `wall`
+  # (docs/physics.md, Adami walls, "Level under waves") has not been run in this scene.
   walls: {name: adami_walls, continuity_velocity: mirrored}
   monitors: {max_particles_in_walls: 0}

@@ -3,6 +3,6 @@
 base: base.yaml
 name: wave_decay_mdbc
 physics:
-  # continuity_velocity: mirrored: the README's figures were measured with it (the default before
-  # 2026-12-25); `wall`, the default now, holds the level under waves (docs/physics.md, "Level under waves").
+  # continuity_velocity: mirrored: the README's figures were measured with it; the default `wall`
+  # (docs/physics.md, Adami walls, "Level under waves") has not been run in this scene.
   walls: {name: mdbc_walls, slip: free_slip, continuity_velocity: mirrored}
